@@ -1,0 +1,123 @@
+"""The paper's 16-coordinate tilt-wing tree (AIAA 92-0487 section 2.1, figures 1-3; physics.md 2.1).
+
+Bodies and coordinates, in order (body i is moved by coordinate i):
+
+    0 carriage     prismatic along inertial X     x (m)       massless intermediate body of the 2 translations
+    1 fuselage L   prismatic along Z              z (m)       z = height of the fuselage centre of mass above
+                                                             its height with the gear just touching the ground
+    2 wing H       revolute about fuselage +Y     delta (rad) pivot at pivot_height above the fuselage CM;
+                                                             delta = 0 helicopter mode, delta > 0 tilts forward
+    3 hub C,F      revolute about the wing's +Z   psi (rad)   hub at hub_distance along the shaft; rotor turns
+                   (the shaft n)                             counter-clockwise seen from +n
+    per blade k = 0..n_b-1, at azimuth psi + 2 pi k / n_b (blade 0 points aft, -X, at psi = 0):
+    4+3k flap link  revolute about -t at radius e_f   beta_k  (tip toward +n)
+    5+3k pitch link revolute about +r at radius e_p   theta_k (leading edge toward +n)
+    6+3k blade T    revolute about -n at radius e_l   zeta_k  (lag: back, against the rotation)
+
+Blade frame at zero joint angles: e1 = r (radial out), e2 = t = n x r (toward the leading edge), e3 = n.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .tree import Body, Tree, TreeModel
+
+COORDINATE_NAMES_FIXED = ["x", "z", "delta", "psi"]
+
+
+def coordinate_names(n_blades: int) -> list[str]:
+    names = list(COORDINATE_NAMES_FIXED)
+    for k in range(n_blades):
+        names += [f"beta_{k}", f"theta_{k}", f"zeta_{k}"]
+    return names
+
+
+def body_names(n_blades: int) -> list[str]:
+    names = ["carriage", "fuselage", "wing", "hub"]
+    for k in range(n_blades):
+        names += [f"flap_link_{k}", f"pitch_link_{k}", f"blade_{k}"]
+    return names
+
+
+def index(name: str) -> int:
+    """Coordinate index of a fixed coordinate ('x', 'z', 'delta', 'psi')."""
+    return COORDINATE_NAMES_FIXED.index(name)
+
+
+def beta_index(k: int) -> int:
+    return 4 + 3 * k
+
+
+def theta_index(k: int) -> int:
+    return 5 + 3 * k
+
+
+def zeta_index(k: int) -> int:
+    return 6 + 3 * k
+
+
+def blade_body(k: int) -> int:
+    return 6 + 3 * k
+
+
+@dataclass
+class TiltwingMassGeometry:
+    """Plain data the builder needs (SI). model.py fills it from the aircraft configuration."""
+
+    n_blades: int = 4
+    fuselage_mass: float = 1604.0
+    fuselage_inertia: np.ndarray = field(default_factory=lambda: np.diag([1500.0, 4000.0, 4000.0]))
+    wing_mass: float = 250.0
+    wing_inertia: np.ndarray = field(default_factory=lambda: np.diag([1300.0, 35.0, 1300.0]))
+    wing_cm: tuple = (0.0, 0.0, 0.0)  # from the pivot, wing frame (m)
+    pivot_height: float = 1.2  # pivot above the fuselage CM (m)
+    hub_mass: float = 80.0
+    hub_polar_inertia: float = 20.0
+    hub_transverse_inertia: float = 10.0
+    hub_distance: float = 1.6  # hub from the pivot along the shaft (m)
+    flap_hinge: float = 0.25  # e_f (m)
+    pitch_bearing: float = 0.30  # e_p (m)
+    lag_hinge: float = 0.35  # e_l (m)
+    flap_link_mass: float = 2.0
+    pitch_link_mass: float = 3.0
+    link_inertia: float = 0.01  # isotropic (kg m^2)
+    blade_mass: float = 40.0
+    blade_cm_radius: float = 2.675  # from the shaft (m)
+    blade_inertia: tuple = (0.53, 73.6, 73.6)  # principal about the CM along (e1, e2, e3) (kg m^2)
+
+
+def rot_z(a: float) -> np.ndarray:
+    c, s = math.cos(a), math.sin(a)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
+
+def build_tiltwing_tree(g: TiltwingMassGeometry) -> TreeModel:
+    """Compile the tilt-wing tree of the module docstring from plain mass and geometry data."""
+    t = Tree()
+    t.add(Body("carriage", -1, "prismatic", (1.0, 0.0, 0.0)))
+    t.add(Body("fuselage", 0, "prismatic", (0.0, 0.0, 1.0), mass=g.fuselage_mass,
+               inertia=np.asarray(g.fuselage_inertia, float)))
+    t.add(Body("wing", 1, "revolute", (0.0, 1.0, 0.0), origin=(0.0, 0.0, g.pivot_height),
+               mass=g.wing_mass, com=tuple(g.wing_cm), inertia=np.asarray(g.wing_inertia, float)))
+    t.add(Body("hub", 2, "revolute", (0.0, 0.0, 1.0), origin=(0.0, 0.0, g.hub_distance), mass=g.hub_mass,
+               inertia=np.diag([g.hub_transverse_inertia, g.hub_transverse_inertia, g.hub_polar_inertia])))
+    li = g.link_inertia * np.eye(3)
+    for k in range(g.n_blades):
+        hub = 3
+        # joint frame of the flap hinge: e1 radial = Rz(pi + 2 pi k / n) X, so blade 0 points along -X
+        R0 = rot_z(math.pi + 2.0 * math.pi * k / g.n_blades)
+        flap = t.add(Body(f"flap_link_{k}", hub, "revolute", (0.0, -1.0, 0.0),
+                          origin=tuple(R0 @ np.array([g.flap_hinge, 0.0, 0.0])), rotation=R0,
+                          mass=g.flap_link_mass, com=(0.5 * (g.pitch_bearing - g.flap_hinge), 0.0, 0.0),
+                          inertia=li))
+        pitch = t.add(Body(f"pitch_link_{k}", flap, "revolute", (1.0, 0.0, 0.0),
+                           origin=(g.pitch_bearing - g.flap_hinge, 0.0, 0.0), mass=g.pitch_link_mass,
+                           com=(0.5 * (g.lag_hinge - g.pitch_bearing), 0.0, 0.0), inertia=li))
+        t.add(Body(f"blade_{k}", pitch, "revolute", (0.0, 0.0, -1.0),
+                   origin=(g.lag_hinge - g.pitch_bearing, 0.0, 0.0), mass=g.blade_mass,
+                   com=(g.blade_cm_radius - g.lag_hinge, 0.0, 0.0), inertia=np.diag(g.blade_inertia)))
+    return t.compile()
