@@ -1,0 +1,406 @@
+"""The aircraft: pydantic models of every part, defaults = the reference aircraft (reference-aircraft.md).
+
+Frames (docs/architecture.md): fuselage X forward, Y left, Z up. The wing frame is the fuselage frame at
+delta = 0 (helicopter mode: shaft along +Z, chord vertical, leading edge up) and turns with the wing about +Y.
+Blade frame: e1 radial (out), e2 chordwise toward the leading edge, e3 normal (along the shaft).
+"""
+
+from __future__ import annotations
+
+import math
+from importlib import resources
+from pathlib import Path
+from typing import Annotated, Literal, Optional
+
+from pydantic import AfterValidator, ValidationInfo, model_validator
+
+from ._common import DEG, ConfigModel, F, Float, Int, Mat3, Principal3, Str, Vec3, fail, si
+
+#: packaged airfoil tables, by the name an ``airfoil`` key may give instead of a path.
+#: "naca0012" is the Re = 5e6 table: the rotor at 0.75 R in hover runs at Re ~ 4e6, the wing in cruise ~ 9e6.
+PACKAGED_AIRFOILS: dict[str, str] = {
+    "naca0012": "naca0012_sheldahl_klimas_re5e6.csv",
+    "naca0012_re5e6": "naca0012_sheldahl_klimas_re5e6.csv",
+    "naca0012_re2e6": "naca0012_sheldahl_klimas_re2e6.csv",
+}
+
+#: what the inertia tensor checks require (for the reference tables)
+INERTIA_CHECK = "symmetric, positive definite, I1 + I2 >= I3"
+
+#: lift-curve slope used by the Lock number (thin-airfoil theory), 1/rad
+LIFT_SLOPE_PER_RAD = 2.0 * math.pi
+
+
+def airfoil_table_path(airfoil: str) -> Path:
+    """The table file an ``airfoil`` value names: a packaged name or an (already resolved) file path."""
+    if airfoil in PACKAGED_AIRFOILS:
+        return Path(str(resources.files("tiltwing") / "data" / "airfoils" / PACKAGED_AIRFOILS[airfoil]))
+    return Path(airfoil)
+
+
+def _resolve_airfoil(v: str, info: ValidationInfo) -> str:
+    """Keep a packaged name; resolve a path against the TOML file's folder (context ``base_dir``, else the
+    working directory) and store it absolute, so the model no longer depends on where it was read."""
+    if v in PACKAGED_AIRFOILS:
+        return v
+    base = Path((info.context or {}).get("base_dir") or Path.cwd())
+    p = Path(v).expanduser()
+    if not p.is_absolute():
+        p = base / p
+    p = p.resolve()
+    if not p.is_file():
+        names = ", ".join(f"'{n}'" for n in PACKAGED_AIRFOILS)
+        raise fail(("", v, f"an existing airfoil table file (looked for {p}) or a packaged name: {names}"))
+    return str(p)
+
+
+#: an ``airfoil`` value: packaged name kept, path resolved and checked
+AirfoilName = Annotated[Str, AfterValidator(_resolve_airfoil)]
+
+
+class Air(ConfigModel):
+    """Ambient air and gravity (ISA sea level)."""
+
+    density_kg_m3: Float = F(1.225, "air density rho; ISA sea level", "kg/m^3", gt=0)
+    speed_of_sound_m_s: Float = F(340.3, "speed of sound a; ISA sea level", "m/s", gt=0)
+    gravity_m_s2: Float = F(9.80665, "gravitational acceleration g (along -Z)", "m/s^2", ge=0)
+    wind_m_s: Vec3 = F((0.0, 0.0, 0.0), "steady wind velocity [X forward, Y left, Z up] in the inertial frame",
+                       "m/s")
+
+
+class Fuselage(ConfigModel):
+    """Fuselage body L: translates in X and Z only (no rotation)."""
+
+    mass_kg: Float = F(1990.0, "fuselage mass: the rest of the 2500 kg total after wing, hub and blades", "kg",
+                       gt=0)
+    inertia_kg_m2: Mat3 = F(((1100.0, 0.0, 0.0), (0.0, 17000.0, 0.0), (0.0, 0.0, 17000.0)),
+                            "inertia tensor about the fuselage centre of mass, fuselage frame (only "
+                            "translations are free, so it does not enter the motion; still positive definite)",
+                            "kg m^2", check=INERTIA_CHECK)
+    flat_plate_area_x_m2: Float = F(1.0, "flat-plate drag area f for flow along X (D = rho/2 |V| V f)", "m^2",
+                                    ge=0)
+    flat_plate_area_z_m2: Float = F(4.0, "flat-plate drag area f for flow along Z", "m^2", ge=0)
+
+
+class Wing(ConfigModel):
+    """Tilting wing H, pivoting about the fuselage's Y axis; carries the rotor shaft."""
+
+    mass_kg: Float = F(250.0, "wing mass (with the tilt mechanism)", "kg", gt=0)
+    inertia_kg_m2: Mat3 = F(((1366.0, 0.0, 0.0), (0.0, 33.0, 0.0), (0.0, 0.0, 1334.0)),
+                            "inertia tensor about the wing centre of mass in the wing frame", "kg m^2",
+                            check=INERTIA_CHECK)
+    pivot_height_m: Float = F(1.2, "height of the tilt pivot above the fuselage centre of mass", "m")
+    cm_offset_m: Vec3 = F((0.0, 0.0, 0.0), "wing centre of mass from the pivot, wing frame [x, y, z]", "m")
+    aero_centre_offset_m: Vec3 = F((0.0, 0.0, 0.125),
+                                   "wing aerodynamic centre (quarter chord) from the pivot, wing frame [x, y, z]",
+                                   "m")
+    area_m2: Float = F(10.0, "wing reference area S (= span x chord)", "m^2", gt=0,
+                       check="= span_m x chord_m within 1 %")
+    span_m: Float = F(8.0, "wing span b", "m", gt=0)
+    chord_m: Float = F(1.25, "wing chord c", "m", gt=0)
+    airfoil: AirfoilName = F("naca0012", "airfoil table: a packaged name (naca0012, naca0012_re2e6, "
+                             "naca0012_re5e6) or a CSV path relative to the TOML file",
+                             check="packaged name or existing file")
+    tilt_min_deg: Float = F(-10.0, "lowest wing tilt the joint allows (0 = helicopter mode)", "deg", ge=-90, le=0)
+    tilt_max_deg: Float = F(100.0, "highest wing tilt the joint allows (90 = airplane mode)", "deg", gt=0, le=180)
+
+    tilt_min_rad = si("tilt_min_deg", DEG, "rad")
+    tilt_max_rad = si("tilt_max_deg", DEG, "rad")
+
+    @property
+    def airfoil_path(self) -> Path:
+        """The airfoil table file."""
+        return airfoil_table_path(self.airfoil)
+
+    @model_validator(mode="after")
+    def _check(self) -> Wing:
+        if abs(self.area_m2 - self.span_m * self.chord_m) > 0.01 * self.area_m2:
+            raise fail(("area_m2", self.area_m2,
+                        f"span_m x chord_m = {self.span_m * self.chord_m:.6g} m^2 within 1 % (rectangular wing)"))
+        return self
+
+
+class Hub(ConfigModel):
+    """Mast and hub (bodies F, C), turning about the shaft."""
+
+    mass_kg: Float = F(80.0, "hub + mast mass", "kg", gt=0)
+    polar_inertia_kg_m2: Float = F(20.0, "hub inertia about the shaft", "kg m^2", gt=0,
+                                   check="<= 2 x transverse_inertia_kg_m2")
+    transverse_inertia_kg_m2: Float = F(10.0, "hub inertia about an axis normal to the shaft through its centre of "
+                                        "mass", "kg m^2", gt=0)
+    distance_from_pivot_m: Float = F(1.6, "hub centre from the tilt pivot along the shaft", "m", gt=0)
+
+    @model_validator(mode="after")
+    def _check(self) -> Hub:
+        if self.polar_inertia_kg_m2 > 2.0 * self.transverse_inertia_kg_m2 * (1.0 + 1e-9):
+            raise fail(("polar_inertia_kg_m2", self.polar_inertia_kg_m2,
+                        f"<= 2 x transverse_inertia_kg_m2 = {2.0 * self.transverse_inertia_kg_m2:.6g} kg m^2 "
+                        "(triangle inequality of a real body)"))
+        return self
+
+
+class Rotor(ConfigModel):
+    """Rotor geometry, hinges, structural and aerodynamic model settings."""
+
+    blades: Int = F(4, "number of blades", ge=2, le=12)
+    radius_m: Float = F(5.0, "tip radius R", "m", gt=0)
+    chord_m: Float = F(0.40, "blade chord c (rectangular blade)", "m", gt=0)
+    root_cutout: Float = F(0.15, "root cut-out as a fraction of R (aerodynamic span from root_cutout*R to R)",
+                           "fraction of R", ge=0, lt=1, check="root_cutout x radius_m > lag_hinge_m")
+    twist_deg: Float = F(-10.0, "linear twist, root to tip: theta_tw(r) = twist (r/R - 0.75), collective at 0.75 R",
+                         "deg", ge=-45, le=45)
+    flap_hinge_m: Float = F(0.25, "flap hinge radius e_f (first joint from the hub)", "m", ge=0,
+                            check="<= pitch_bearing_m, < radius_m")
+    pitch_bearing_m: Float = F(0.30, "pitch bearing radius e_p (second joint)", "m", ge=0,
+                               check="in [flap_hinge_m, lag_hinge_m]")
+    lag_hinge_m: Float = F(0.35, "lag hinge radius e_l (third joint)", "m", ge=0,
+                           check=">= pitch_bearing_m, < root_cutout x radius_m")
+    gauss_points: Int = F(8, "Gauss-Legendre points over the aerodynamic span", ge=1, le=64)
+    airfoil: AirfoilName = F("naca0012", "blade airfoil table: a packaged name or a CSV path relative to the "
+                             "TOML file", check="packaged name or existing file")
+    lag_damper_N_m_s_per_rad: Float = F(2500.0, "lag damper at each lag hinge, M = -c zeta_dot", "N m s/rad", ge=0)
+    lag_spring_N_m_per_rad: Float = F(0.0, "lag spring at each lag hinge, M = -k zeta", "N m/rad", ge=0)
+    droop_stop_deg: Float = F(-2.0, "droop stop: one-sided spring below this flap angle", "deg", gt=-45, lt=0)
+    up_stop_deg: Float = F(25.0, "up stop: one-sided spring above this flap angle", "deg", gt=0, lt=90)
+    stop_stiffness_N_m_per_rad: Float = F(3.0e7, "stiffness of the droop and up stops", "N m/rad", gt=0)
+    stop_damping_N_m_s_per_rad: Float = F(1.0e5, "damping of the droop and up stops (while in contact)",
+                                          "N m s/rad", ge=0)
+    apparent_mass: Literal["peters", "corrected"] = F("peters", "Pitt-Peters apparent mass M11: 'peters' = "
+                                                      "8/(3 pi), 'corrected' = 128/(75 pi)")
+    bl_time_constant_factor: Float = F(0.75, "factor on K_a T_I and K_q T_I of the Leishman-Nguyen impulsive "
+                                       "states (0.75 as in OpenFAST; 1.0 = the paper's form)", gt=0, le=2)
+    low_speed_fade_m_s: Float = F(1.0, "section speed below which the aerodynamic loads fade smoothly to zero",
+                                  "m/s", gt=0)
+    blend_start_deg: Float = F(22.0, "|alpha| where the blend from the unsteady model to the static table starts",
+                               "deg", gt=0, lt=90)
+    blend_end_deg: Float = F(32.0, "|alpha| beyond which only the static full-range table is used", "deg",
+                             gt=0, le=90, check="> blend_start_deg")
+
+    twist_rad = si("twist_deg", DEG, "rad")
+    droop_stop_rad = si("droop_stop_deg", DEG, "rad")
+    up_stop_rad = si("up_stop_deg", DEG, "rad")
+    blend_start_rad = si("blend_start_deg", DEG, "rad")
+    blend_end_rad = si("blend_end_deg", DEG, "rad")
+
+    @property
+    def airfoil_path(self) -> Path:
+        """The blade airfoil table file."""
+        return airfoil_table_path(self.airfoil)
+
+    @property
+    def root_cutout_m(self) -> float:
+        """Root cut-out radius, m."""
+        return self.root_cutout * self.radius_m
+
+    @property
+    def solidity(self) -> float:
+        """Rotor solidity sigma = N c / (pi R)."""
+        return self.blades * self.chord_m / (math.pi * self.radius_m)
+
+    @property
+    def disk_area_m2(self) -> float:
+        """Disk area A = pi R^2, m^2."""
+        return math.pi * self.radius_m**2
+
+    def tip_speed(self, omega_rad_s: float) -> float:
+        """Tip speed Omega R, m/s."""
+        return omega_rad_s * self.radius_m
+
+    def twist_at_rad(self, r_m: float) -> float:
+        """Built-in twist theta_tw(r) = twist (r/R - 0.75), rad."""
+        return self.twist_rad * (r_m / self.radius_m - 0.75)
+
+    @model_validator(mode="after")
+    def _check(self) -> Rotor:
+        problems = []
+        R, rc = self.radius_m, self.root_cutout_m
+        hinges = (("flap_hinge_m", self.flap_hinge_m), ("pitch_bearing_m", self.pitch_bearing_m),
+                  ("lag_hinge_m", self.lag_hinge_m))
+        for name, value in hinges:
+            if value >= R:
+                problems.append((name, value, f"< radius_m = {R:g} m (hinge inside the blade)"))
+        for (n0, v0), (n1, v1) in zip(hinges, hinges[1:]):
+            if v1 < v0:
+                problems.append((n1, v1, f">= {n0} = {v0:g} m (order flap <= pitch <= lag from the hub)"))
+        if not problems and self.lag_hinge_m >= rc:
+            problems.append(("lag_hinge_m", self.lag_hinge_m,
+                             f"< root cut-out radius root_cutout x radius_m = {rc:g} m (the hinges lie inboard "
+                             "of the aerodynamic span)"))
+        if self.blend_end_deg <= self.blend_start_deg:
+            problems.append(("blend_end_deg", self.blend_end_deg,
+                             f"> blend_start_deg = {self.blend_start_deg:g} deg"))
+        if problems:
+            raise fail(*problems)
+        return self
+
+
+class Blade(ConfigModel):
+    """Blade T (rigid, outboard of the lag hinge) and the two links between the hinges."""
+
+    mass_kg: Float = F(40.0, "blade mass, uniform from the lag hinge to the tip", "kg", gt=0)
+    cm_radius_m: Optional[Float] = F(None, "blade centre of mass radius on the pitch axis (optional; default "
+                                     "(lag_hinge_m + radius_m)/2, a uniform blade)", "m", gt=0,
+                                     check="in (rotor.lag_hinge_m, rotor.radius_m)")
+    inertia_kg_m2: Optional[Principal3] = F(None, "principal inertia [I_span, I_chord, I_normal] about the blade "
+                                            "centre of mass, blade frame (optional; default a uniform slender "
+                                            "rod from the lag hinge to the tip, see Aircraft.blade_inertia_kg_m2)",
+                                            "kg m^2", check="each > 0, I1 + I2 >= I3")
+    flap_link_mass_kg: Float = F(2.0, "flap link mass (between flap hinge and pitch bearing)", "kg", gt=0)
+    pitch_link_mass_kg: Float = F(3.0, "pitch link mass (between pitch bearing and lag hinge)", "kg", gt=0)
+    link_inertia_kg_m2: Float = F(0.01, "inertia of each link about any axis through its centre (isotropic)",
+                                  "kg m^2", gt=0)
+
+
+class LandingGear(ConfigModel):
+    """One-sided spring-damper under the fuselage (Z), with a spring-damper in X while in contact (brakes)."""
+
+    stiffness_z_N_per_m: Float = F(8.0e5, "vertical stiffness", "N/m", gt=0)
+    damping_z_N_s_per_m: Float = F(4.5e4, "vertical damping", "N s/m", ge=0)
+    stiffness_x_N_per_m: Float = F(4.0e5, "horizontal stiffness while in contact", "N/m", gt=0)
+    damping_x_N_s_per_m: Float = F(4.0e4, "horizontal damping while in contact", "N s/m", ge=0)
+
+
+#: thickness/chord used for the small section terms of the default blade inertia (NACA 0012)
+BLADE_THICKNESS_RATIO = 0.12
+
+
+class Aircraft(ConfigModel):
+    """The whole aircraft. Defaults: the reference aircraft of reference-aircraft.md."""
+
+    air: Air = F(Air, "ambient air")
+    fuselage: Fuselage = F(Fuselage, "fuselage")
+    wing: Wing = F(Wing, "tilting wing")
+    hub: Hub = F(Hub, "mast and hub")
+    rotor: Rotor = F(Rotor, "rotor")
+    blade: Blade = F(Blade, "blade and links")
+    landing_gear: LandingGear = F(LandingGear, "landing gear")
+
+    @model_validator(mode="after")
+    def _check(self) -> Aircraft:
+        cm = self.blade.cm_radius_m
+        if cm is not None and not (self.rotor.lag_hinge_m < cm < self.rotor.radius_m):
+            raise fail(("blade.cm_radius_m", cm,
+                        f"between rotor.lag_hinge_m = {self.rotor.lag_hinge_m:g} m and rotor.radius_m = "
+                        f"{self.rotor.radius_m:g} m (the blade lies outboard of the lag hinge)"))
+        return self
+
+    # ---- masses ----------------------------------------------------------------------------------------
+    @property
+    def total_mass_kg(self) -> float:
+        """fuselage + wing + hub + blades x (blade + flap link + pitch link), kg."""
+        b = self.blade
+        per_blade = b.mass_kg + b.flap_link_mass_kg + b.pitch_link_mass_kg
+        return self.fuselage.mass_kg + self.wing.mass_kg + self.hub.mass_kg + self.rotor.blades * per_blade
+
+    @property
+    def weight_N(self) -> float:
+        """total mass x g, N."""
+        return self.total_mass_kg * self.air.gravity_m_s2
+
+    @property
+    def blade_cm_radius_m(self) -> float:
+        """Blade centre of mass radius (given, or the uniform blade's (e_l + R)/2), m."""
+        if self.blade.cm_radius_m is not None:
+            return self.blade.cm_radius_m
+        return 0.5 * (self.rotor.lag_hinge_m + self.rotor.radius_m)
+
+    @property
+    def blade_inertia_kg_m2(self) -> tuple[float, float, float]:
+        """Principal blade inertia [I_span, I_chord, I_normal] about its centre of mass, kg m^2.
+
+        Default: uniform bar of length L = R - e_l, chord c, thickness t = 0.12 c:
+        I_span = m (c^2 + t^2)/12, I_chord = m (L^2 + t^2)/12, I_normal = m (L^2 + c^2)/12.
+        """
+        if self.blade.inertia_kg_m2 is not None:
+            return self.blade.inertia_kg_m2
+        m, L, c = self.blade.mass_kg, self.rotor.radius_m - self.rotor.lag_hinge_m, self.rotor.chord_m
+        t = BLADE_THICKNESS_RATIO * c
+        return (m * (c * c + t * t) / 12.0, m * (L * L + t * t) / 12.0, m * (L * L + c * c) / 12.0)
+
+    @property
+    def flap_link_cm_radius_m(self) -> float:
+        """Flap link centre, midway between flap hinge and pitch bearing, m."""
+        return 0.5 * (self.rotor.flap_hinge_m + self.rotor.pitch_bearing_m)
+
+    @property
+    def pitch_link_cm_radius_m(self) -> float:
+        """Pitch link centre, midway between pitch bearing and lag hinge, m."""
+        return 0.5 * (self.rotor.pitch_bearing_m + self.rotor.lag_hinge_m)
+
+    def _moments_about(self, hinge: float, bodies: list[tuple[float, float, float]]) -> tuple[float, float]:
+        s = sum(m * (r - hinge) for m, r, _ in bodies)
+        i = sum(j + m * (r - hinge) ** 2 for m, r, j in bodies)
+        return s, i
+
+    def _flap_bodies(self) -> list[tuple[float, float, float]]:
+        b, li = self.blade, self.blade.link_inertia_kg_m2
+        return [(b.flap_link_mass_kg, self.flap_link_cm_radius_m, li),
+                (b.pitch_link_mass_kg, self.pitch_link_cm_radius_m, li),
+                (b.mass_kg, self.blade_cm_radius_m, self.blade_inertia_kg_m2[1])]
+
+    @property
+    def flap_first_moment_kg_m(self) -> float:
+        """S_beta: first mass moment of links + blade about the flap hinge, kg m."""
+        return self._moments_about(self.rotor.flap_hinge_m, self._flap_bodies())[0]
+
+    @property
+    def flap_inertia_kg_m2(self) -> float:
+        """I_beta: second mass moment of links + blade about the flap hinge, kg m^2."""
+        return self._moments_about(self.rotor.flap_hinge_m, self._flap_bodies())[1]
+
+    @property
+    def lag_first_moment_kg_m(self) -> float:
+        """S_zeta: first mass moment of the blade about the lag hinge, kg m."""
+        return self.blade.mass_kg * (self.blade_cm_radius_m - self.rotor.lag_hinge_m)
+
+    @property
+    def lag_inertia_kg_m2(self) -> float:
+        """I_zeta: blade inertia about the lag hinge, kg m^2."""
+        d = self.blade_cm_radius_m - self.rotor.lag_hinge_m
+        return self.blade_inertia_kg_m2[2] + self.blade.mass_kg * d * d
+
+    # ---- rotor numbers ---------------------------------------------------------------------------------
+    @property
+    def solidity(self) -> float:
+        """sigma = N c / (pi R)."""
+        return self.rotor.solidity
+
+    @property
+    def disk_area_m2(self) -> float:
+        """pi R^2, m^2."""
+        return self.rotor.disk_area_m2
+
+    def tip_speed(self, omega_rad_s: float) -> float:
+        """Omega R, m/s."""
+        return self.rotor.tip_speed(omega_rad_s)
+
+    @property
+    def lock_number(self) -> float:
+        """gamma = rho a c R^4 / I_beta with a = 2 pi and I_beta about the flap hinge."""
+        r = self.rotor
+        return self.air.density_kg_m3 * LIFT_SLOPE_PER_RAD * r.chord_m * r.radius_m**4 / self.flap_inertia_kg_m2
+
+    @property
+    def flap_frequency_per_rev(self) -> float:
+        """Rotating flap frequency nu_beta = sqrt(1 + e_f S_beta / I_beta), per rev (stops and springs off)."""
+        return math.sqrt(1.0 + self.rotor.flap_hinge_m * self.flap_first_moment_kg_m / self.flap_inertia_kg_m2)
+
+    @property
+    def lag_frequency_per_rev(self) -> float:
+        """Rotating lag frequency nu_zeta = sqrt(e_l S_zeta / I_zeta), per rev (lag spring off)."""
+        return math.sqrt(self.rotor.lag_hinge_m * self.lag_first_moment_kg_m / self.lag_inertia_kg_m2)
+
+    def lag_damping_ratio(self, omega_rad_s: float) -> float:
+        """Lag damper as a fraction of critical on the rotating lag mode at rotor speed ``omega_rad_s``."""
+        w = self.lag_frequency_per_rev * omega_rad_s
+        return self.rotor.lag_damper_N_m_s_per_rad / (2.0 * self.lag_inertia_kg_m2 * w)
+
+    @property
+    def stop_frequency_rad_s(self) -> float:
+        """Frequency of a blade on a flap stop, sqrt(k_stop / I_beta), rad/s."""
+        return math.sqrt(self.rotor.stop_stiffness_N_m_per_rad / self.flap_inertia_kg_m2)
+
+    def thrust_at_N(self, ct_over_sigma: float, omega_rad_s: float) -> float:
+        """Thrust at a blade loading C_T/sigma and rotor speed: (C_T/sigma) sigma rho A (Omega R)^2, N."""
+        return (ct_over_sigma * self.solidity * self.air.density_kg_m3 * self.disk_area_m2
+                * self.tip_speed(omega_rad_s) ** 2)

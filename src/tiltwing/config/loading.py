@@ -1,0 +1,218 @@
+"""TOML loading, dumping, packaged defaults and cross-file checks."""
+
+from __future__ import annotations
+
+import math
+import re
+import tomllib
+from importlib import resources
+from pathlib import Path
+from typing import Any, TypeVar
+
+import tomli_w
+from pydantic import BaseModel, ValidationError
+
+from .aircraft import Aircraft
+from .errors import ConfigError, Problem, problems_from_validation_error
+from .scenario import DEFAULT_CT_OVER_SIGMA_MAX, Scenario
+
+M = TypeVar("M", bound=BaseModel)
+
+AIRCRAFT_FILE = "reference_aircraft.toml"
+SCENARIO_FILE = "paper_flight.toml"
+
+#: highest tip Mach number (hover, and helical in cruise) accepted: the compressible attached-flow model
+#: needs beta_M = sqrt(1 - M^2) well above 0, and its airfoil constants stop at M = 0.7-0.8.
+MAX_TIP_MACH = 0.95
+
+
+def _data_dir() -> Path:
+    return Path(str(resources.files("tiltwing") / "data"))
+
+
+def _packaged_text(name: str) -> str:
+    return (resources.files("tiltwing") / "data" / name).read_text(encoding="utf-8")
+
+
+def default_aircraft_toml() -> str:
+    """Text of the packaged reference aircraft file (with comments), to copy and edit."""
+    return _packaged_text(AIRCRAFT_FILE)
+
+
+def default_scenario_toml() -> str:
+    """Text of the packaged scenario file (the paper's flight, with comments), to copy and edit."""
+    return _packaged_text(SCENARIO_FILE)
+
+
+# ---------------------------------------------------------------------------------------------------------
+_HEADER = re.compile(r"^\[\[?\s*([^\[\]]+?)\s*\]\]?\s*(#.*)?$")
+_KEY = re.compile(r"^([A-Za-z0-9_\-.\"' ]+?)\s*=(.*)$")
+
+
+def _split_key(k: str) -> tuple[str, ...]:
+    return tuple(p.strip().strip("\"'") for p in k.split("."))
+
+
+def key_lines(text: str) -> dict[tuple[str, ...], int]:
+    """Line number (1-based) of each table header and key in a TOML text (best effort, for messages)."""
+    out: dict[tuple[str, ...], int] = {}
+    table: tuple[str, ...] = ()
+    depth = 0
+    for i, raw in enumerate(text.splitlines(), 1):
+        s = raw.split("#", 1)[0].strip() if '"' not in raw and "'" not in raw else raw.strip()
+        if not s or s.startswith("#"):
+            continue
+        if depth > 0:  # inside a multi-line array
+            depth += s.count("[") - s.count("]")
+            continue
+        m = _HEADER.match(s)
+        if m:
+            table = _split_key(m.group(1))
+            out.setdefault(table, i)
+            continue
+        m = _KEY.match(s)
+        if m:
+            out.setdefault(table + _split_key(m.group(1)), i)
+            rest = m.group(2)
+            depth = max(rest.count("[") - rest.count("]"), 0)
+    return out
+
+
+def _read(path: str | Path, what: str) -> tuple[dict[str, Any], str, Path]:
+    p = Path(path).expanduser()
+    file = str(p)
+    try:
+        text = p.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise ConfigError([Problem(file, "", f"file not found (cwd {Path.cwd()})", kind="file")], what) from None
+    except UnicodeDecodeError as e:
+        raise ConfigError([Problem(file, "", f"not UTF-8 text ({e.reason} at byte {e.start})", kind="file")],
+                          what) from None
+    except OSError as e:
+        raise ConfigError([Problem(file, "", f"cannot read the file ({e.strerror or e})", kind="file")],
+                          what) from None
+    return _parse(text, file, what), text, p.resolve().parent
+
+
+def _parse(text: str, file: str, what: str) -> dict[str, Any]:
+    try:
+        return tomllib.loads(text)
+    except tomllib.TOMLDecodeError as e:
+        msg = str(e)
+        line = getattr(e, "lineno", None)
+        col = getattr(e, "colno", None)
+        m = re.search(r"\(at line (\d+), column (\d+)\)", msg)
+        if m:
+            line, col = int(m.group(1)), int(m.group(2))
+        bare = getattr(e, "msg", None) or re.sub(r"\s*\(at (line \d+, column \d+|end of document)\)", "", msg)
+        if line is None and "end of document" in msg:
+            line = text.count("\n") + 1
+        lines = text.splitlines()
+        where = f": {lines[line - 1].strip()!r}" if line is not None and 0 < line <= len(lines) and \
+            lines[line - 1].strip() else ""
+        raise ConfigError([Problem(file, "", f"TOML syntax error: {bare}{where}", line=line, column=col,
+                                   kind="syntax")], what) from None
+
+
+def _validate(cls: type[M], data: Any, file: str, base_dir: Path | None, text: str | None, what: str) -> M:
+    try:
+        return cls.model_validate(data, context={"base_dir": base_dir})
+    except ValidationError as e:
+        problems = problems_from_validation_error(e, cls, file, key_lines(text) if text else None)
+        raise ConfigError(problems, what) from None
+
+
+def load_aircraft(path: str | Path | None = None) -> Aircraft:
+    """Read an aircraft TOML file (None: the packaged reference aircraft). Raises ConfigError."""
+    if path is None:
+        text = default_aircraft_toml()
+        file = str(_data_dir() / AIRCRAFT_FILE)
+        return _validate(Aircraft, _parse(text, file, "aircraft configuration"), file, _data_dir(), text,
+                         "aircraft configuration")
+    data, text, base = _read(path, "aircraft configuration")
+    return _validate(Aircraft, data, str(path), base, text, "aircraft configuration")
+
+
+def load_scenario(path: str | Path | None = None) -> Scenario:
+    """Read a scenario TOML file (None: the packaged paper flight). Raises ConfigError."""
+    if path is None:
+        text = default_scenario_toml()
+        file = str(_data_dir() / SCENARIO_FILE)
+        return _validate(Scenario, _parse(text, file, "scenario"), file, _data_dir(), text, "scenario")
+    data, text, base = _read(path, "scenario")
+    return _validate(Scenario, data, str(path), base, text, "scenario")
+
+
+def aircraft_from_dict(d: dict[str, Any], source: str = "<dict>", base_dir: str | Path | None = None) -> Aircraft:
+    """Validate a dict shaped like the aircraft TOML. Relative airfoil paths resolve against ``base_dir``
+    (default: the working directory). Raises ConfigError."""
+    return _validate(Aircraft, d, source, Path(base_dir) if base_dir else None, None, "aircraft configuration")
+
+
+def scenario_from_dict(d: dict[str, Any], source: str = "<dict>") -> Scenario:
+    """Validate a dict shaped like the scenario TOML. Raises ConfigError."""
+    return _validate(Scenario, d, source, None, None, "scenario")
+
+
+def dump_toml(model: BaseModel) -> str:
+    """TOML text of a configuration model (optional fields left unset are omitted): load(dump(x)) == x."""
+    data = model.model_dump(mode="python", exclude_none=True)
+    return f"# {type(model).__name__} written by tiltwing.config.dump_toml\n\n" + tomli_w.dumps(data)
+
+
+# ---------------------------------------------------------------------------------------------------------
+def thrust_limit_N(aircraft: Aircraft, scenario: Scenario) -> float:
+    """The thrust command limit: controller.thrust_max_N, or C_T/sigma = 0.15 at the spin-up rotor speed."""
+    if scenario.controller.thrust_max_N is not None:
+        return scenario.controller.thrust_max_N
+    return aircraft.thrust_at_N(DEFAULT_CT_OVER_SIGMA_MAX, scenario.spin_up.rotor_speed_rad_s)
+
+
+def effective_wind_m_s(aircraft: Aircraft, scenario: Scenario) -> tuple[float, float, float]:
+    """rig.wind_m_s when given, else air.wind_m_s."""
+    w = scenario.rig.wind_m_s
+    return w if w is not None else aircraft.air.wind_m_s
+
+
+def check_compatible(aircraft: Aircraft, scenario: Scenario, aircraft_source: str = "<aircraft>",
+                     scenario_source: str = "<scenario>") -> None:
+    """Checks that need both files. Raises ConfigError listing every problem (problems are reported in the
+    scenario file, naming the aircraft value they conflict with)."""
+    problems: list[Problem] = []
+    r, w, rig = aircraft.rotor, aircraft.wing, scenario.rig
+
+    def add(path: str, value: Any, expected: str) -> None:
+        problems.append(Problem(scenario_source, path, expected, value, kind="compatibility"))
+
+    n = r.blades
+    for name in ("initial_flap_deg", "initial_lag_deg"):
+        v = getattr(rig, name)
+        if len(v) != n:
+            add(f"rig.{name}", list(v), f"{n} angles, one per blade (rotor.blades = {n} in {aircraft_source})")
+    bad = [a for a in rig.initial_flap_deg if not r.droop_stop_deg <= a <= r.up_stop_deg]
+    if bad:
+        add("rig.initial_flap_deg", list(rig.initial_flap_deg),
+            f"angles between rotor.droop_stop_deg = {r.droop_stop_deg:g} and rotor.up_stop_deg = "
+            f"{r.up_stop_deg:g} deg ({aircraft_source})")
+    tilt = scenario.conversion.tilt_deg
+    if not w.tilt_min_deg <= tilt <= w.tilt_max_deg:
+        add("conversion.tilt_deg", tilt, f"within the tilt joint's range [wing.tilt_min_deg, wing.tilt_max_deg] = "
+            f"[{w.tilt_min_deg:g}, {w.tilt_max_deg:g}] deg ({aircraft_source})")
+    omega = scenario.spin_up.rotor_speed_rad_s
+    a = aircraft.air.speed_of_sound_m_s
+    tip = r.tip_speed(omega)
+    if tip / a >= MAX_TIP_MACH:
+        add("spin_up.rotor_speed_rad_s", omega, f"hover tip Mach Omega R / a < {MAX_TIP_MACH} "
+            f"(got {tip / a:.3f} with rotor.radius_m = {r.radius_m:g} m, air.speed_of_sound_m_s = {a:g} m/s in "
+            f"{aircraft_source})")
+    helical = math.hypot(tip, scenario.cruise.speed_m_s) / a
+    if helical >= MAX_TIP_MACH:
+        add("cruise.speed_kt", scenario.cruise.speed_kt,
+            f"helical tip Mach sqrt((Omega R)^2 + V^2) / a < {MAX_TIP_MACH} (got {helical:.3f} with the rotor of "
+            f"{aircraft_source})")
+    if (scenario.rig.mode == "free" and scenario.controller.thrust_max_N is not None
+            and scenario.controller.thrust_max_N <= aircraft.weight_N):
+        add("controller.thrust_max_N", scenario.controller.thrust_max_N,
+            f"> the weight {aircraft.weight_N:.0f} N ({aircraft_source}): the aircraft must be able to climb")
+    if problems:
+        raise ConfigError(problems, "aircraft and scenario combination")

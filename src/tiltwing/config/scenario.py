@@ -1,0 +1,276 @@
+"""The scenario: solver settings, the flight path (the paper's Table 1), controller, test rig, output."""
+
+from __future__ import annotations
+
+from typing import Annotated, Literal, Optional
+
+from pydantic import BeforeValidator, model_validator
+
+from ._common import DEG, FT, G0, KT, Bool, ConfigModel, F, Float, Vec3, ascending, fail, length_check, si
+
+#: largest integrator step the model allows, s. The rotor period at 40 rad/s is 157 ms (2 ms = 80 steps a
+#: revolution) and the impulsive unsteady-aerodynamic states have a time constant of about 1 ms.
+MAX_STEP_S = 2.0e-3
+
+#: blade loading C_T/sigma of the default thrust limit (reference-aircraft.md: about 2.4 x the weight)
+DEFAULT_CT_OVER_SIGMA_MAX = 0.15
+
+#: relative tolerance of "output step is an integer multiple of the integrator step"
+_MULTIPLE_RTOL = 1e-6
+
+AngleList = Annotated[tuple[Float, ...], BeforeValidator(length_check(None, "angles (one per blade)", 1))]
+SchedulePoint = Annotated[tuple[Float, Float], BeforeValidator(length_check(2, "numbers [t_s, deg]"))]
+
+
+class Solver(ConfigModel):
+    """Time integration and recording."""
+
+    step_s: Float = F(0.0005, "integrator step; 0.5 ms is 314 steps a revolution at 40 rad/s", "s", gt=0,
+                      le=MAX_STEP_S, why="MAX_STEP_S: the impulsive aerodynamic states have a ~1 ms time "
+                      "constant")
+    output_step_s: Float = F(0.01, "recording interval; an integer multiple of step_s", "s", gt=0,
+                             check=">= step_s, integer multiple of step_s, <= end_time_s")
+    end_time_s: Float = F(30.0, "simulated time (the end of the cruise phase)", "s", gt=0, check="<= cruise.end_s")
+
+    @model_validator(mode="after")
+    def _check(self) -> Solver:
+        problems = []
+        ratio = self.output_step_s / self.step_s
+        if self.output_step_s < self.step_s:
+            problems.append(("output_step_s", self.output_step_s, f">= step_s = {self.step_s:g} s"))
+        elif abs(ratio - round(ratio)) > _MULTIPLE_RTOL * ratio:
+            problems.append(("output_step_s", self.output_step_s,
+                             f"an integer multiple of step_s = {self.step_s:g} s (got {ratio:.6g} steps)"))
+        if self.output_step_s > self.end_time_s:
+            problems.append(("output_step_s", self.output_step_s, f"<= end_time_s = {self.end_time_s:g} s"))
+        if problems:
+            raise fail(*problems)
+        return self
+
+
+def _phase_order(model: ConfigModel, *, allow_empty: bool = False) -> None:
+    start, end = model.start_s, model.end_s  # type: ignore[attr-defined]
+    if end < start or (end == start and not allow_empty):
+        op = ">=" if allow_empty else ">"
+        raise fail(("end_s", end, f"{op} start_s = {start:g} s"))
+
+
+class SpinUp(ConfigModel):
+    """Phase 1: rotor spin-up from rest (driven rotor speed, a smooth ramp)."""
+
+    start_s: Float = F(1.0, "spin-up start", "s", ge=0)
+    end_s: Float = F(5.0, "spin-up end: full rotor speed", "s", gt=0, check="> start_s")
+    rotor_speed_rad_s: Float = F(40.0, "rotor speed Omega after spin-up (the paper's 40 rad/s)", "rad/s", gt=0,
+                                 check="tip Mach < MAX_TIP_MACH = 0.95")
+
+    @model_validator(mode="after")
+    def _check(self) -> SpinUp:
+        _phase_order(self)
+        return self
+
+
+class Climb(ConfigModel):
+    """Phase 2: vertical climb from the ground to the commanded altitude (smooth desired altitude)."""
+
+    start_s: Float = F(6.0, "climb start: the controller takes over the collective", "s", ge=0,
+                       check=">= spin_up.end_s")
+    end_s: Float = F(10.0, "time the desired altitude reaches its final value", "s", gt=0, check="> start_s")
+    altitude_ft: Float = F(200.0, "commanded altitude above the start (the paper's 200 ft)", "ft", gt=0)
+
+    altitude_m = si("altitude_ft", FT, "m")
+
+    @model_validator(mode="after")
+    def _check(self) -> Climb:
+        _phase_order(self)
+        return self
+
+
+class Hover(ConfigModel):
+    """Phase 3: hover at the commanded altitude."""
+
+    start_s: Float = F(10.0, "hover start", "s", ge=0, check=">= climb.end_s")
+    end_s: Float = F(12.0, "hover end", "s", ge=0, check=">= start_s")
+
+    @model_validator(mode="after")
+    def _check(self) -> Hover:
+        _phase_order(self, allow_empty=True)
+        return self
+
+
+class Conversion(ConfigModel):
+    """Phase 4: wing tilt from 0 to tilt_deg at constant rate with smooth ends; altitude hold, then speed."""
+
+    start_s: Float = F(12.0, "conversion start (tilt leaves 0)", "s", ge=0, check=">= hover.end_s")
+    end_s: Float = F(26.0, "conversion end (tilt reaches tilt_deg)", "s", gt=0, check="> start_s")
+    tilt_deg: Float = F(85.0, "final wing tilt (the paper's 85 deg: a 1/rev flap remains in cruise)", "deg", gt=0,
+                        le=180, check="in [wing.tilt_min_deg, wing.tilt_max_deg]")
+    altitude_hold_until_deg: Float = F(75.0, "tilt up to which the thrust holds altitude; beyond it, speed",
+                                       "deg", gt=0, check="< tilt_deg")
+    ramp_blend_s: Float = F(2.0, "duration of each smooth end of the constant-rate tilt", "s", gt=0,
+                            check="<= (end_s - start_s)/2")
+
+    tilt_rad = si("tilt_deg", DEG, "rad")
+    altitude_hold_until_rad = si("altitude_hold_until_deg", DEG, "rad")
+
+    @model_validator(mode="after")
+    def _check(self) -> Conversion:
+        _phase_order(self)
+        problems = []
+        if self.altitude_hold_until_deg >= self.tilt_deg:
+            problems.append(("altitude_hold_until_deg", self.altitude_hold_until_deg,
+                             f"< tilt_deg = {self.tilt_deg:g} deg"))
+        duration = self.end_s - self.start_s
+        if 2.0 * self.ramp_blend_s > duration:
+            problems.append(("ramp_blend_s", self.ramp_blend_s,
+                             f"<= half the conversion time (end_s - start_s)/2 = {duration / 2:g} s"))
+        if problems:
+            raise fail(*problems)
+        return self
+
+
+class Cruise(ConfigModel):
+    """Phase 5: hold the cruise speed. The speed command is rate-limited from the end of the altitude hold."""
+
+    start_s: Float = F(26.0, "cruise start", "s", ge=0, check=">= conversion.end_s")
+    end_s: Float = F(30.0, "cruise end (end of the scheduled mission)", "s", gt=0,
+                     check="> start_s, >= solver.end_time_s")
+    speed_kt: Float = F(200.0, "cruise speed (the paper's 200 knots)", "kt", gt=0,
+                        check="helical tip Mach < MAX_TIP_MACH = 0.95")
+    max_acceleration_g: Float = F(0.3, "rate limit of the speed command (a step spikes thrust to ~2.4 W)", "g",
+                                  gt=0)
+
+    speed_m_s = si("speed_kt", KT, "m/s")
+    max_acceleration_m_s2 = si("max_acceleration_g", G0, "m/s^2")
+
+    @model_validator(mode="after")
+    def _check(self) -> Cruise:
+        _phase_order(self)
+        return self
+
+
+class Controller(ConfigModel):
+    """Collective law (physics.md 6.1) and commanded thrust (6.2)."""
+
+    tau_s: Float = F(0.15, "time constant tau of the collective law", "s", gt=0)
+    gain: Float = F(0.15, "gain K of the collective law", "-", gt=0)
+    collective_min_deg: Float = F(-5.0, "lowest collective at 0.75 R", "deg", ge=-90, le=90)
+    collective_max_deg: Float = F(50.0, "highest collective at 0.75 R (propeller mode needs ~36-40 deg)", "deg",
+                                  ge=-90, le=90, check="> collective_min_deg")
+    ground_collective_deg: Float = F(0.0, "collective held until the climb starts", "deg", ge=-90, le=90,
+                                     check="in [collective_min_deg, collective_max_deg]")
+    altitude_omega_rad_s: Float = F(2.0, "natural frequency of the altitude loop (K_p = w^2)", "rad/s", gt=0)
+    altitude_damping: Float = F(0.9, "damping ratio of the altitude loop (K_v = 2 zeta w)", "-", gt=0)
+    speed_gain_per_s: Float = F(0.5, "speed-loop gain K_u", "1/s", gt=0)
+    thrust_max_N: Optional[Float] = F(None, "thrust command limit (optional; default C_T/sigma = 0.15 at the "
+                                      "spin-up rotor speed, see tiltwing.config.thrust_limit_N)", "N", gt=0,
+                                      check="> weight (free flight)")
+
+    collective_min_rad = si("collective_min_deg", DEG, "rad")
+    collective_max_rad = si("collective_max_deg", DEG, "rad")
+    ground_collective_rad = si("ground_collective_deg", DEG, "rad")
+
+    @property
+    def altitude_kp_per_s2(self) -> float:
+        """K_p = w^2, 1/s^2."""
+        return self.altitude_omega_rad_s**2
+
+    @property
+    def altitude_kv_per_s(self) -> float:
+        """K_v = 2 zeta w, 1/s."""
+        return 2.0 * self.altitude_damping * self.altitude_omega_rad_s
+
+    @model_validator(mode="after")
+    def _check(self) -> Controller:
+        lo, hi = self.collective_min_deg, self.collective_max_deg
+        if hi <= lo:
+            raise fail(("collective_max_deg", hi, f"> collective_min_deg = {lo:g} deg"))
+        if not lo <= self.ground_collective_deg <= hi:
+            raise fail(("ground_collective_deg", self.ground_collective_deg,
+                        f"within [collective_min_deg, collective_max_deg] = [{lo:g}, {hi:g}] deg"))
+        return self
+
+
+class Rig(ConfigModel):
+    """Test rig and overrides: free flight or whirl tower, vacuum, how collective and rotor speed are set."""
+
+    mode: Literal["free", "whirl_tower"] = F("free", "'free' flight, or 'whirl_tower': fuselage and wing clamped")
+    vacuum: Bool = F(False, "no aerodynamic loads at all (structural and inertial checks)")
+    wind_m_s: Optional[Vec3] = F(
+        None, "wind [X, Y, Z] replacing air.wind_m_s when given (optional)", "m/s")
+    collective: Literal["controller", "fixed", "scheduled"] = F(
+        "controller", "collective source: the flight 'controller', a 'fixed' value, or the 'scheduled' table")
+    fixed_collective_deg: Float = F(0.0, "collective when collective = 'fixed'", "deg", ge=-90, le=90)
+    collective_schedule: tuple[SchedulePoint, ...] = F(
+        (), "collective table [[t_s, deg], ...], piecewise linear, times ascending (collective = 'scheduled')",
+        "[s, deg]", check="times >= 0 and ascending; >= 2 points when scheduled")
+    rotor_speed: Literal["scheduled", "held"] = F(
+        "scheduled", "'scheduled': spin-up from rest as in [spin_up]; 'held': spin_up.rotor_speed_rad_s "
+        "from t = 0")
+    initial_flap_deg: AngleList = F((0.0, 0.0, 0.0, 0.0), "initial flap angle of each blade (one per blade)",
+                                    "deg", check="one per blade, in [droop_stop_deg, up_stop_deg]")
+    initial_lag_deg: AngleList = F((0.0, 0.0, 0.0, 0.0), "initial lag angle of each blade (one per blade)", "deg",
+                                   check="one per blade, in (-90, 90)")
+    controller_enabled: Bool = F(True, "run the flight controller (off: collective stays at the ground setting "
+                                 "unless collective is 'fixed' or 'scheduled')")
+
+    fixed_collective_rad = si("fixed_collective_deg", DEG, "rad")
+    collective_schedule_rad = si("collective_schedule", DEG, "[s, rad]")
+    initial_flap_rad = si("initial_flap_deg", DEG, "rad")
+    initial_lag_rad = si("initial_lag_deg", DEG, "rad")
+
+    @model_validator(mode="after")
+    def _check(self) -> Rig:
+        problems = []
+        times = [p[0] for p in self.collective_schedule]
+        if self.collective == "scheduled" and len(times) < 2:
+            problems.append(("collective_schedule", [list(p) for p in self.collective_schedule],
+                             "at least 2 points [[t_s, deg], ...] when collective = 'scheduled'"))
+        if not ascending(times):
+            problems.append(("collective_schedule", [list(p) for p in self.collective_schedule],
+                             "times strictly ascending"))
+        if times and times[0] < 0:
+            problems.append(("collective_schedule", [list(p) for p in self.collective_schedule], "times >= 0 s"))
+        for name in ("initial_flap_deg", "initial_lag_deg"):
+            if any(abs(a) >= 90.0 for a in getattr(self, name)):
+                problems.append((name, list(getattr(self, name)), "angles within (-90, 90) deg"))
+        if problems:
+            raise fail(*problems)
+        return self
+
+
+class Output(ConfigModel):
+    """Files written by a run."""
+
+    netcdf: Bool = F(True, "write the results as netCDF")
+    csv: Bool = F(False, "write the results as CSV")
+
+
+class Scenario(ConfigModel):
+    """A simulation: solver, flight path phases (the paper's Table 1), controller, rig, output."""
+
+    solver: Solver = F(Solver, "time integration")
+    spin_up: SpinUp = F(SpinUp, "phase 1: rotor spin-up")
+    climb: Climb = F(Climb, "phase 2: vertical climb")
+    hover: Hover = F(Hover, "phase 3: hover")
+    conversion: Conversion = F(Conversion, "phase 4: conversion")
+    cruise: Cruise = F(Cruise, "phase 5: cruise")
+    controller: Controller = F(Controller, "flight controller")
+    rig: Rig = F(Rig, "test rig and overrides")
+    output: Output = F(Output, "output files")
+
+    @model_validator(mode="after")
+    def _check(self) -> Scenario:
+        problems = []
+        chain = (("spin_up", self.spin_up), ("climb", self.climb), ("hover", self.hover),
+                 ("conversion", self.conversion), ("cruise", self.cruise))
+        for (n0, p0), (n1, p1) in zip(chain, chain[1:]):
+            if p1.start_s < p0.end_s:
+                problems.append((f"{n1}.start_s", p1.start_s,
+                                 f">= {n0}.end_s = {p0.end_s:g} s (phases in order spin_up, climb, hover, "
+                                 "conversion, cruise, not overlapping)"))
+        if self.solver.end_time_s > self.cruise.end_s:
+            problems.append(("solver.end_time_s", self.solver.end_time_s,
+                             f"<= cruise.end_s = {self.cruise.end_s:g} s (the schedules end with the cruise)"))
+        if problems:
+            raise fail(*problems)
+        return self

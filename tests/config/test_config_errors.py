@@ -1,0 +1,235 @@
+"""Bad input gives a ConfigError naming the file, the field path, the value and the limit."""
+
+from __future__ import annotations
+
+import pickle
+from typing import Any
+
+import pytest
+
+from tiltwing.config import (
+    Aircraft,
+    ConfigError,
+    Scenario,
+    aircraft_from_dict,
+    check_compatible,
+    load_aircraft,
+    load_scenario,
+    scenario_from_dict,
+)
+
+
+def nested(patch: dict[str, Any]) -> dict[str, Any]:
+    """{"rotor.radius_m": 5} -> {"rotor": {"radius_m": 5}}."""
+    out: dict[str, Any] = {}
+    for dotted, value in patch.items():
+        *tables, key = dotted.split(".")
+        d = out
+        for t in tables:
+            d = d.setdefault(t, {})
+        d[key] = value
+    return out
+
+
+NOT_PD = [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]
+NOT_SYM = [[1.0, 0.5, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+NOT_BODY = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 5.0]]
+
+# (id, which file, patch, field path reported, value as shown, text naming the limit / expectation)
+CASES = [
+    ("negative mass", "a", {"blade.mass_kg": -40}, "blade.mass_kg", "-40", "> 0 kg"),
+    ("zero chord", "a", {"rotor.chord_m": 0.0}, "rotor.chord_m", "0.0", "> 0 m"),
+    ("radius <= 0", "a", {"rotor.radius_m": -5.0}, "rotor.radius_m", "-5.0", "> 0 m"),
+    ("zero wing span", "a", {"wing.span_m": 0.0}, "wing.span_m", "0.0", "> 0 m"),
+    ("hinge outside blade", "a", {"rotor.lag_hinge_m": 6.0}, "rotor.lag_hinge_m", "6.0", "< radius_m = 5 m"),
+    ("hinges out of order", "a", {"rotor.pitch_bearing_m": 0.2}, "rotor.pitch_bearing_m", "0.2",
+     ">= flap_hinge_m = 0.25 m"),
+    ("negative flap hinge", "a", {"rotor.flap_hinge_m": -0.1}, "rotor.flap_hinge_m", "-0.1", ">= 0 m"),
+    ("root cut-out >= 1", "a", {"rotor.root_cutout": 1.0}, "rotor.root_cutout", "1.0", "< 1"),
+    ("lag hinge in the aero span", "a", {"rotor.root_cutout": 0.05}, "rotor.lag_hinge_m", "0.35",
+     "< root cut-out radius root_cutout x radius_m = 0.25 m"),
+    ("non-PD inertia", "a", {"wing.inertia_kg_m2": NOT_PD}, "wing.inertia_kg_m2", "-1.0", "positive definite"),
+    ("non-symmetric inertia", "a", {"fuselage.inertia_kg_m2": NOT_SYM}, "fuselage.inertia_kg_m2", "0.5",
+     "symmetric"),
+    ("impossible inertia", "a", {"fuselage.inertia_kg_m2": NOT_BODY}, "fuselage.inertia_kg_m2", "5.0",
+     "triangle inequality"),
+    ("3x3 shape", "a", {"wing.inertia_kg_m2": [[1.0, 0.0], [0.0, 1.0]]}, "wing.inertia_kg_m2", "[[1.0, 0.0]",
+     "3 rows"),
+    ("blade inertia impossible", "a", {"blade.inertia_kg_m2": [1.0, 1.0, 5.0]}, "blade.inertia_kg_m2", "5.0",
+     "triangle inequality"),
+    ("unknown key", "a", {"rotor.raduis_m": 5.0}, "rotor.raduis_m", "unknown key", "did you mean 'radius_m'"),
+    ("unknown section", "a", {"rotr.radius_m": 5.0}, "rotr", "unknown key", "did you mean 'rotor'"),
+    ("string for float", "a", {"rotor.radius_m": "five"}, "rotor.radius_m", '"five"', "a number, got a string"),
+    ("boolean for float", "a", {"air.density_kg_m3": True}, "air.density_kg_m3", "true", "a number"),
+    ("float for int", "a", {"rotor.blades": 4.5}, "rotor.blades", "4.5", "an integer, got a float"),
+    ("not a finite number", "a", {"rotor.radius_m": float("nan")}, "rotor.radius_m", "nan", "a finite number"),
+    ("vector length", "a", {"air.wind_m_s": [1.0, 2.0]}, "air.wind_m_s", "[1.0, 2.0]", "3 numbers"),
+    ("vector element type", "a", {"wing.cm_offset_m": [0.0, "a", 0.0]}, "wing.cm_offset_m[1]", '"a"',
+     "a number"),
+    ("section not a table", "a", {"rotor": 5}, "rotor", "5", "a table [rotor]"),
+    ("missing table file", "a", {"wing.airfoil": "no_such_table.csv"}, "wing.airfoil", '"no_such_table.csv"',
+     "an existing airfoil table file"),
+    ("droop stop >= 0", "a", {"rotor.droop_stop_deg": 1.0}, "rotor.droop_stop_deg", "1.0", "< 0 deg"),
+    ("up stop <= 0", "a", {"rotor.up_stop_deg": 0.0}, "rotor.up_stop_deg", "0.0", "> 0 deg"),
+    ("gauss points < 1", "a", {"rotor.gauss_points": 0}, "rotor.gauss_points", "0", ">= 1"),
+    ("blades < 2", "a", {"rotor.blades": 1}, "rotor.blades", "1", ">= 2"),
+    ("apparent mass invalid", "a", {"rotor.apparent_mass": "petres"}, "rotor.apparent_mass", '"petres"',
+     "one of 'peters', 'corrected'; did you mean 'peters'"),
+    ("blend end <= start", "a", {"rotor.blend_end_deg": 20.0}, "rotor.blend_end_deg", "20.0",
+     "> blend_start_deg = 22 deg"),
+    ("blade CM inside the lag hinge", "a", {"blade.cm_radius_m": 0.3}, "blade.cm_radius_m", "0.3",
+     "between rotor.lag_hinge_m = 0.35 m"),
+    ("wing area inconsistent", "a", {"wing.area_m2": 12.0}, "wing.area_m2", "12.0", "span_m x chord_m = 10"),
+    ("tilt range excludes helicopter mode", "a", {"wing.tilt_min_deg": 5.0}, "wing.tilt_min_deg", "5.0",
+     "<= 0 deg"),
+    ("hub inertia impossible", "a", {"hub.polar_inertia_kg_m2": 30.0}, "hub.polar_inertia_kg_m2", "30.0",
+     "<= 2 x transverse_inertia_kg_m2 = 20"),
+    ("phases unordered", "s", {"climb.start_s": 4.0}, "climb.start_s", "4.0", ">= spin_up.end_s = 5 s"),
+    ("phases overlapping", "s", {"climb.end_s": 11.0}, "hover.start_s", "10.0", ">= climb.end_s = 11 s"),
+    ("phase ends before it starts", "s", {"spin_up.end_s": 0.5}, "spin_up.end_s", "0.5", "> start_s = 1 s"),
+    ("conversion before hover", "s", {"conversion.start_s": 9.0, "conversion.end_s": 20.0}, "conversion.start_s",
+     "9.0", ">= hover.end_s = 12 s"),
+    ("end time beyond cruise", "s", {"solver.end_time_s": 40.0}, "solver.end_time_s", "40.0",
+     "<= cruise.end_s = 30 s"),
+    ("output step < step", "s", {"solver.output_step_s": 0.0001}, "solver.output_step_s", "0.0001",
+     ">= step_s = 0.0005 s"),
+    ("output step not a multiple", "s", {"solver.output_step_s": 0.0012}, "solver.output_step_s", "0.0012",
+     "an integer multiple of step_s = 0.0005 s"),
+    ("step too big", "s", {"solver.step_s": 0.005}, "solver.step_s", "0.005", "<= 0.002 s (MAX_STEP_S"),
+    ("step zero", "s", {"solver.step_s": 0.0}, "solver.step_s", "0.0", "> 0 s"),
+    ("negative speed", "s", {"cruise.speed_kt": -200.0}, "cruise.speed_kt", "-200.0", "> 0 kt"),
+    ("altitude hold tilt >= final tilt", "s", {"conversion.altitude_hold_until_deg": 90.0},
+     "conversion.altitude_hold_until_deg", "90.0", "< tilt_deg = 85 deg"),
+    ("ramp blend too long", "s", {"conversion.ramp_blend_s": 8.0}, "conversion.ramp_blend_s", "8.0",
+     "<= half the conversion time"),
+    ("collective range inverted", "s", {"controller.collective_max_deg": -10.0}, "controller.collective_max_deg",
+     "-10.0", "> collective_min_deg = -5 deg"),
+    ("ground collective out of range", "s", {"controller.ground_collective_deg": 60.0},
+     "controller.ground_collective_deg", "60.0", "within [collective_min_deg, collective_max_deg] = [-5, 50] deg"),
+    ("negative thrust limit", "s", {"controller.thrust_max_N": -1.0}, "controller.thrust_max_N", "-1.0",
+     "> 0 N"),
+    ("non-ascending collective schedule", "s",
+     {"rig.collective": "scheduled", "rig.collective_schedule": [[0.0, 1.0], [2.0, 3.0], [1.0, 4.0]]},
+     "rig.collective_schedule", "[[0.0, 1.0], [2.0, 3.0], [1.0, 4.0]]", "times strictly ascending"),
+    ("schedule too short", "s", {"rig.collective": "scheduled"}, "rig.collective_schedule", "[]",
+     "at least 2 points"),
+    ("schedule point shape", "s", {"rig.collective_schedule": [[0.0, 1.0, 2.0]]}, "rig.collective_schedule[0]",
+     "[0.0, 1.0, 2.0]", "2 numbers [t_s, deg]"),
+    ("unknown rig mode", "s", {"rig.mode": "whirl"}, "rig.mode", '"whirl"',
+     "one of 'free', 'whirl_tower'; did you mean 'whirl_tower'"),
+    ("string for bool", "s", {"output.netcdf": "yes"}, "output.netcdf", '"yes"', "true or false"),
+    ("unknown scenario key", "s", {"cruise.sped_kt": 200.0}, "cruise.sped_kt", "unknown key",
+     "did you mean 'speed_kt'"),
+]
+
+
+@pytest.mark.parametrize("which, patch, path, value, limit", [c[1:] for c in CASES], ids=[c[0] for c in CASES])
+def test_bad_input_names_field_value_and_limit(which, patch, path, value, limit):
+    build = aircraft_from_dict if which == "a" else scenario_from_dict
+    with pytest.raises(ConfigError) as info:
+        build(nested(patch), source="case.toml")
+    err = info.value
+    text = str(err)
+    assert any(p.path == path for p in err.problems), text
+    assert all(p.file == "case.toml" for p in err.problems)
+    line = next(ln for ln in text.splitlines() if f"- {path}" in ln)
+    assert value in line, text
+    assert limit in line, text
+    assert "Traceback" not in text and "pydantic" not in text and "Input should" not in text
+
+
+def test_many_cases():
+    assert len(CASES) >= 25
+
+
+def test_every_problem_is_reported_at_once():
+    with pytest.raises(ConfigError) as info:
+        aircraft_from_dict({"rotor": {"radius_m": -1.0, "chord_m": 0.0}, "blade": {"mass_kg": -3.0},
+                            "hub": {"mas_kg": 3.0}})
+    paths = {p.path for p in info.value.problems}
+    assert paths == {"rotor.radius_m", "rotor.chord_m", "blade.mass_kg", "hub.mas_kg"}
+    assert str(info.value).startswith("Invalid aircraft configuration: 4 problems in <dict>")
+
+
+def test_problems_in_a_file_carry_file_and_line(tmp_path):
+    f = tmp_path / "bad.toml"
+    f.write_text("[air]\nwind_m_s = [\n  0.0,\n  0.0,\n  0.0,\n]\n\n[rotor]\nblades = 4\nradius_m = -5.0  # oops\n"
+                 "raduis_m = 5.0\n")
+    with pytest.raises(ConfigError) as info:
+        load_aircraft(f)
+    by_path = {p.path: p for p in info.value.problems}
+    assert by_path["rotor.radius_m"].line == 10
+    assert by_path["rotor.raduis_m"].line == 11
+    assert by_path["rotor.raduis_m"].suggestions == ("radius_m",)
+    text = str(info.value)
+    assert str(f) in text and "rotor.radius_m = -5.0 (line 10): expected > 0 m" in text
+
+
+def test_toml_syntax_error_names_file_line_and_column(tmp_path):
+    f = tmp_path / "syntax.toml"
+    f.write_text("[rotor]\nradius_m = 5.0\nchord_m = = 0.4\n")
+    with pytest.raises(ConfigError) as info:
+        load_aircraft(f)
+    (p,) = info.value.problems
+    assert p.kind == "syntax" and p.file == str(f) and p.line == 3 and p.column is not None
+    text = str(info.value)
+    assert str(f) in text and "line 3, column" in text and "TOML syntax error" in text
+    assert "Traceback" not in text
+
+
+def test_missing_file(tmp_path):
+    with pytest.raises(ConfigError) as info:
+        load_scenario(tmp_path / "nope.toml")
+    (p,) = info.value.problems
+    assert p.kind == "file" and "nope.toml" in str(info.value) and "file not found" in str(info.value)
+
+
+def test_errors_are_not_chained_and_pickle():
+    with pytest.raises(ConfigError) as info:
+        aircraft_from_dict({"rotor": {"radius_m": 0.0}})
+    assert info.value.__suppress_context__
+    again = pickle.loads(pickle.dumps(info.value))
+    assert str(again) == str(info.value) and again.problems == info.value.problems
+    with pytest.raises(ConfigError) as missing:
+        load_aircraft("no/such/file.toml")
+    again = pickle.loads(pickle.dumps(missing.value))
+    assert not again.problems[0].has_value and str(again) == str(missing.value)
+
+
+def test_direct_construction_also_validates():
+    with pytest.raises(ValueError):
+        Aircraft.model_validate({"rotor": {"radius_m": -1.0}})
+
+
+# ---- checks across the two files ---------------------------------------------------------------------
+
+COMPAT = [
+    ("initial flap length", {"rig.initial_flap_deg": [0.0, 0.0, 0.0]}, {}, "rig.initial_flap_deg", "[0.0, 0.0, 0.0]",
+     "4 angles, one per blade (rotor.blades = 4"),
+    ("initial lag length", {"rig.initial_lag_deg": [0.0] * 5}, {}, "rig.initial_lag_deg", "[0.0, 0.0", "4 angles"),
+    ("blade count", {}, {"rotor.blades": 3}, "rig.initial_flap_deg", "[0.0, 0.0, 0.0, 0.0]", "3 angles"),
+    ("initial flap beyond stops", {"rig.initial_flap_deg": [0.0, 0.0, 0.0, -5.0]}, {}, "rig.initial_flap_deg",
+     "-5.0", "between rotor.droop_stop_deg = -2 and rotor.up_stop_deg = 25 deg"),
+    ("tilt target beyond joint max", {"conversion.tilt_deg": 110.0}, {}, "conversion.tilt_deg", "110.0",
+     "within the tilt joint's range [wing.tilt_min_deg, wing.tilt_max_deg] = [-10, 100] deg"),
+    ("supersonic tip", {"spin_up.rotor_speed_rad_s": 70.0}, {}, "spin_up.rotor_speed_rad_s", "70.0",
+     "hover tip Mach"),
+    ("thrust limit below weight", {"controller.thrust_max_N": 2.0e4}, {}, "controller.thrust_max_N", "20000.0",
+     "> the weight 24517 N"),
+]
+
+
+@pytest.mark.parametrize("s_patch, a_patch, path, value, limit", [c[1:] for c in COMPAT], ids=[c[0] for c in COMPAT])
+def test_cross_file_checks(s_patch, a_patch, path, value, limit):
+    a = aircraft_from_dict(nested(a_patch))
+    s = scenario_from_dict(nested(s_patch))
+    with pytest.raises(ConfigError) as info:
+        check_compatible(a, s, aircraft_source="plane.toml", scenario_source="flight.toml")
+    text = str(info.value)
+    line = next(ln for ln in text.splitlines() if f"- {path}" in ln)
+    assert value in line and limit in line, text
+    assert "flight.toml" in text and "plane.toml" in text
+
+
+def test_compatible_defaults():
+    check_compatible(Aircraft(), Scenario())
