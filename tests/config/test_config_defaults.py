@@ -57,24 +57,28 @@ def test_every_field_has_description_unit_and_default():
 
 def test_reference_numbers():
     a = Aircraft()
-    assert a.total_mass_kg == pytest.approx(2500.0)
-    assert a.solidity == pytest.approx(4 * 0.4 / (math.pi * 5.0))
-    assert round(a.solidity, 3) == 0.102
+    assert a.total_mass_kg == pytest.approx(2000.0)
+    assert a.solidity == pytest.approx(4 * 0.45 / (math.pi * 5.0))
+    assert round(a.solidity, 3) == 0.115
     assert a.disk_area_m2 == pytest.approx(math.pi * 25.0)
     assert a.tip_speed(40.0) == pytest.approx(200.0)
     # uniform blade from the lag hinge (0.35 m) to the tip (5 m), 40 kg, about the flap hinge (0.25 m)
     L = 5.0 - 0.35
     i_blade = 40.0 * L**2 / 12.0 + 40.0 * (0.35 + L / 2 - 0.25) ** 2
     assert a.flap_inertia_kg_m2 == pytest.approx(i_blade, rel=2e-3)  # links and section terms are small
-    assert a.lock_number == pytest.approx(1.225 * 2 * math.pi * 0.4 * 5.0**4 / a.flap_inertia_kg_m2)
-    assert 5.5 < a.lock_number < 7.0  # 5.7 with a measured slope 5.73/rad, 6.26 with 2 pi
+    assert a.lock_number == pytest.approx(1.225 * 2 * math.pi * 0.45 * 5.0**4 / a.flap_inertia_kg_m2)
+    assert 6.5 < a.lock_number < 7.5  # 7.04 with 2 pi
     assert a.flap_frequency_per_rev == pytest.approx(1.04, abs=0.01)
     assert a.lag_frequency_per_rev == pytest.approx(0.34, abs=0.01)
-    assert a.lag_damping_ratio(40.0) == pytest.approx(0.30, abs=0.05)
+    # lag spring 5e4 N m/rad: w^2 = (0.336 x 40)^2 + 5e4 / I_zeta
+    w_lag = math.sqrt((40.0 * a.lag_frequency_per_rev) ** 2 + 5.0e4 / a.lag_inertia_kg_m2)
+    assert a.lag_frequency_rad_s(40.0) == pytest.approx(w_lag)
+    assert a.lag_damping_ratio(40.0) == pytest.approx(2500.0 / (2 * a.lag_inertia_kg_m2 * w_lag))
+    assert 0.15 < a.lag_damping_ratio(40.0) < 0.3
     assert 5.0 < a.stop_frequency_rad_s / 40.0 < 10.0
     assert a.stop_frequency_rad_s * 1e-3 < 0.5  # not the step-setting mode at a 1 ms step
     s = Scenario()
-    assert thrust_limit_N(a, s) / a.weight_N == pytest.approx(2.4, abs=0.05)
+    assert thrust_limit_N(a, s) / a.weight_N == pytest.approx(3.8, abs=0.05)  # C_T/sigma = 0.17
     assert effective_wind_m_s(a, s) == (0.0, 0.0, 0.0)
 
 
@@ -93,7 +97,7 @@ def test_si_views():
     assert a.rotor.twist_at_rad(0.75 * 5.0) == 0.0
     assert s.climb.altitude_m == pytest.approx(60.96)
     assert s.cruise.speed_m_s == pytest.approx(102.889, abs=1e-3)
-    assert s.cruise.max_acceleration_m_s2 == pytest.approx(0.3 * 9.80665)
+    assert s.cruise.max_acceleration_m_s2 == pytest.approx(0.8 * 9.80665)
     assert s.conversion.tilt_rad == pytest.approx(math.radians(85.0))
     assert s.rig.initial_flap_rad == (0.0, 0.0, 0.0, 0.0)
     r = scenario_from_dict({"rig": {"collective": "scheduled", "collective_schedule": [[0, 0], [5, 10.0]]}})

@@ -87,7 +87,7 @@ CASES = [
     ("phases unordered", "s", {"climb.start_s": 4.0}, "climb.start_s", "4.0", ">= spin_up.end_s = 5 s"),
     ("phases overlapping", "s", {"climb.end_s": 11.0}, "hover.start_s", "10.0", ">= climb.end_s = 11 s"),
     ("phase ends before it starts", "s", {"spin_up.end_s": 0.5}, "spin_up.end_s", "0.5", "> start_s = 1 s"),
-    ("conversion before hover", "s", {"conversion.start_s": 9.0, "conversion.end_s": 20.0}, "conversion.start_s",
+    ("conversion before hover", "s", {"conversion.start_s": 9.0, "conversion.end_s": 20.0, "conversion.knee_s": 15.0}, "conversion.start_s",
      "9.0", ">= hover.end_s = 12 s"),
     ("end time beyond cruise", "s", {"solver.end_time_s": 40.0}, "solver.end_time_s", "40.0",
      "<= cruise.end_s = 30 s"),
@@ -102,10 +102,10 @@ CASES = [
      "conversion.altitude_hold_until_deg", "90.0", "< tilt_deg = 85 deg"),
     ("ramp blend too long", "s", {"conversion.ramp_blend_s": 8.0}, "conversion.ramp_blend_s", "8.0",
      "<= half the conversion time"),
-    ("collective range inverted", "s", {"controller.collective_max_deg": -10.0}, "controller.collective_max_deg",
-     "-10.0", "> collective_min_deg = -5 deg"),
+    ("collective range inverted", "s", {"controller.collective_max_deg": -20.0}, "controller.collective_max_deg",
+     "-20.0", "> collective_min_deg = -15 deg"),
     ("ground collective out of range", "s", {"controller.ground_collective_deg": 60.0},
-     "controller.ground_collective_deg", "60.0", "within [collective_min_deg, collective_max_deg] = [-5, 50] deg"),
+     "controller.ground_collective_deg", "60.0", "within [collective_min_deg, collective_max_deg] = [-15, 50] deg"),
     ("negative thrust limit", "s", {"controller.thrust_max_N": -1.0}, "controller.thrust_max_N", "-1.0",
      "> 0 N"),
     ("non-ascending collective schedule", "s",
@@ -214,8 +214,8 @@ COMPAT = [
      "within the tilt joint's range [wing.tilt_min_deg, wing.tilt_max_deg] = [-10, 100] deg"),
     ("supersonic tip", {"spin_up.rotor_speed_rad_s": 70.0}, {}, "spin_up.rotor_speed_rad_s", "70.0",
      "hover tip Mach"),
-    ("thrust limit below weight", {"controller.thrust_max_N": 2.0e4}, {}, "controller.thrust_max_N", "20000.0",
-     "> the weight 24517 N"),
+    ("thrust limit below weight", {"controller.thrust_max_N": 1.5e4}, {}, "controller.thrust_max_N", "15000.0",
+     "> the weight 19613 N"),
 ]
 
 

@@ -71,7 +71,7 @@ class Air(ConfigModel):
 class Fuselage(ConfigModel):
     """Fuselage body L: translates in X and Z only (no rotation)."""
 
-    mass_kg: Float = F(1990.0, "fuselage mass: the rest of the 2500 kg total after wing, hub and blades", "kg",
+    mass_kg: Float = F(1490.0, "fuselage mass: the rest of the 2000 kg total after wing, hub and blades", "kg",
                        gt=0)
     inertia_kg_m2: Mat3 = F(((1100.0, 0.0, 0.0), (0.0, 17000.0, 0.0), (0.0, 0.0, 17000.0)),
                             "inertia tensor about the fuselage centre of mass, fuselage frame (only "
@@ -144,7 +144,7 @@ class Rotor(ConfigModel):
 
     blades: Int = F(4, "number of blades", ge=2, le=12)
     radius_m: Float = F(5.0, "tip radius R", "m", gt=0)
-    chord_m: Float = F(0.40, "blade chord c (rectangular blade)", "m", gt=0)
+    chord_m: Float = F(0.45, "blade chord c (rectangular blade)", "m", gt=0)
     root_cutout: Float = F(0.15, "root cut-out as a fraction of R (aerodynamic span from root_cutout*R to R)",
                            "fraction of R", ge=0, lt=1, check="root_cutout x radius_m > lag_hinge_m")
     twist_deg: Float = F(-10.0, "linear twist, root to tip: theta_tw(r) = twist (r/R - 0.75), collective at 0.75 R",
@@ -159,7 +159,7 @@ class Rotor(ConfigModel):
     airfoil: AirfoilName = F("naca0012", "blade airfoil table: a packaged name or a CSV path relative to the "
                              "TOML file", check="packaged name or existing file")
     lag_damper_N_m_s_per_rad: Float = F(2500.0, "lag damper at each lag hinge, M = -c zeta_dot", "N m s/rad", ge=0)
-    lag_spring_N_m_per_rad: Float = F(0.0, "lag spring at each lag hinge, M = -k zeta", "N m/rad", ge=0)
+    lag_spring_N_m_per_rad: Float = F(5.0e4, "lag spring at each lag hinge, M = -k zeta", "N m/rad", ge=0)
     droop_stop_deg: Float = F(-2.0, "droop stop: one-sided spring below this flap angle", "deg", gt=-45, lt=0)
     up_stop_deg: Float = F(25.0, "up stop: one-sided spring above this flap angle", "deg", gt=0, lt=90)
     stop_stiffness_N_m_per_rad: Float = F(3.0e7, "stiffness of the droop and up stops", "N m/rad", gt=0)
@@ -255,7 +255,7 @@ class LandingGear(ConfigModel):
     """One-sided spring-damper under the fuselage (Z), with a spring-damper in X while in contact (brakes)."""
 
     stiffness_z_N_per_m: Float = F(8.0e5, "vertical stiffness", "N/m", gt=0)
-    damping_z_N_s_per_m: Float = F(4.5e4, "vertical damping", "N s/m", ge=0)
+    damping_z_N_s_per_m: Float = F(4.0e4, "vertical damping", "N s/m", ge=0)
     stiffness_x_N_per_m: Float = F(4.0e5, "horizontal stiffness while in contact", "N/m", gt=0)
     damping_x_N_s_per_m: Float = F(4.0e4, "horizontal damping while in contact", "N s/m", ge=0)
 
@@ -390,9 +390,14 @@ class Aircraft(ConfigModel):
         """Rotating lag frequency nu_zeta = sqrt(e_l S_zeta / I_zeta), per rev (lag spring off)."""
         return math.sqrt(self.rotor.lag_hinge_m * self.lag_first_moment_kg_m / self.lag_inertia_kg_m2)
 
+    def lag_frequency_rad_s(self, omega_rad_s: float) -> float:
+        """Rotating lag frequency with the lag spring: w^2 = Omega^2 e_l S_zeta / I_zeta + k_zeta / I_zeta."""
+        return math.sqrt((omega_rad_s * self.lag_frequency_per_rev) ** 2
+                         + self.rotor.lag_spring_N_m_per_rad / self.lag_inertia_kg_m2)
+
     def lag_damping_ratio(self, omega_rad_s: float) -> float:
-        """Lag damper as a fraction of critical on the rotating lag mode at rotor speed ``omega_rad_s``."""
-        w = self.lag_frequency_per_rev * omega_rad_s
+        """Lag damper as a fraction of critical on the rotating lag mode (spring included) at ``omega_rad_s``."""
+        w = self.lag_frequency_rad_s(omega_rad_s)
         return self.rotor.lag_damper_N_m_s_per_rad / (2.0 * self.lag_inertia_kg_m2 * w)
 
     @property

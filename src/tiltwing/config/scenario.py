@@ -13,7 +13,7 @@ from ._common import DEG, FT, G0, KT, Bool, ConfigModel, F, Float, Vec3, ascendi
 MAX_STEP_S = 2.0e-3
 
 #: blade loading C_T/sigma of the default thrust limit (reference-aircraft.md: about 2.4 x the weight)
-DEFAULT_CT_OVER_SIGMA_MAX = 0.15
+DEFAULT_CT_OVER_SIGMA_MAX = 0.17
 
 #: relative tolerance of "output step is an integer multiple of the integrator step"
 _MULTIPLE_RTOL = 1e-6
@@ -108,9 +108,15 @@ class Conversion(ConfigModel):
                                        "deg", gt=0, check="< tilt_deg")
     ramp_blend_s: Float = F(2.0, "duration of each smooth end of the constant-rate tilt", "s", gt=0,
                             check="<= (end_s - start_s)/2")
+    knee_s: Optional[Float] = F(21.0, "time the tilt reaches knee_tilt_deg: a faster first segment and a slower "
+                                "second one (two constant rates with smooth joins); none = one constant rate", "s",
+                                check="in (start_s, end_s)")
+    knee_tilt_deg: Float = F(75.0, "tilt at the knee (default: the end of altitude hold)", "deg", gt=0,
+                             check="< tilt_deg")
 
     tilt_rad = si("tilt_deg", DEG, "rad")
     altitude_hold_until_rad = si("altitude_hold_until_deg", DEG, "rad")
+    knee_tilt_rad = si("knee_tilt_deg", DEG, "rad")
 
     @model_validator(mode="after")
     def _check(self) -> Conversion:
@@ -120,6 +126,12 @@ class Conversion(ConfigModel):
             problems.append(("altitude_hold_until_deg", self.altitude_hold_until_deg,
                              f"< tilt_deg = {self.tilt_deg:g} deg"))
         duration = self.end_s - self.start_s
+        if self.knee_s is not None:
+            if not self.start_s < self.knee_s < self.end_s:
+                problems.append(("knee_s", self.knee_s, f"between start_s = {self.start_s:g} s and end_s = "
+                                 f"{self.end_s:g} s"))
+            if not 0.0 < self.knee_tilt_deg < self.tilt_deg:
+                problems.append(("knee_tilt_deg", self.knee_tilt_deg, f"in (0, tilt_deg = {self.tilt_deg:g}) deg"))
         if 2.0 * self.ramp_blend_s > duration:
             problems.append(("ramp_blend_s", self.ramp_blend_s,
                              f"<= half the conversion time (end_s - start_s)/2 = {duration / 2:g} s"))
@@ -136,7 +148,7 @@ class Cruise(ConfigModel):
                      check="> start_s, >= solver.end_time_s")
     speed_kt: Float = F(200.0, "cruise speed (the paper's 200 knots)", "kt", gt=0,
                         check="helical tip Mach < MAX_TIP_MACH = 0.95")
-    max_acceleration_g: Float = F(0.3, "rate limit of the speed command (a step spikes thrust to ~2.4 W)", "g",
+    max_acceleration_g: Float = F(0.8, "rate limit of the speed command (a step spikes thrust to ~2.4 W)", "g",
                                   gt=0)
 
     speed_m_s = si("speed_kt", KT, "m/s")
@@ -151,16 +163,16 @@ class Cruise(ConfigModel):
 class Controller(ConfigModel):
     """Collective law (physics.md 6.1) and commanded thrust (6.2)."""
 
-    tau_s: Float = F(0.15, "time constant tau of the collective law", "s", gt=0)
-    gain: Float = F(0.15, "gain K of the collective law", "-", gt=0)
-    collective_min_deg: Float = F(-5.0, "lowest collective at 0.75 R", "deg", ge=-90, le=90)
+    tau_s: Float = F(0.08, "time constant tau of the collective law", "s", gt=0)
+    gain: Float = F(0.25, "gain K of the collective law", "-", gt=0)
+    collective_min_deg: Float = F(-15.0, "lowest collective at 0.75 R", "deg", ge=-90, le=90)
     collective_max_deg: Float = F(50.0, "highest collective at 0.75 R (propeller mode needs ~36-40 deg)", "deg",
                                   ge=-90, le=90, check="> collective_min_deg")
     ground_collective_deg: Float = F(0.0, "collective held until the climb starts", "deg", ge=-90, le=90,
                                      check="in [collective_min_deg, collective_max_deg]")
-    altitude_omega_rad_s: Float = F(2.0, "natural frequency of the altitude loop (K_p = w^2)", "rad/s", gt=0)
-    altitude_damping: Float = F(0.9, "damping ratio of the altitude loop (K_v = 2 zeta w)", "-", gt=0)
-    speed_gain_per_s: Float = F(0.5, "speed-loop gain K_u", "1/s", gt=0)
+    altitude_omega_rad_s: Float = F(3.5, "natural frequency of the altitude loop (K_p = w^2)", "rad/s", gt=0)
+    altitude_damping: Float = F(1.0, "damping ratio of the altitude loop (K_v = 2 zeta w)", "-", gt=0)
+    speed_gain_per_s: Float = F(1.0, "speed-loop gain K_u", "1/s", gt=0)
     thrust_max_N: Optional[Float] = F(None, "thrust command limit (optional; default C_T/sigma = 0.15 at the "
                                       "spin-up rotor speed, see tiltwing.config.thrust_limit_N)", "N", gt=0,
                                       check="> weight (free flight)")

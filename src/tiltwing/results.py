@@ -1,0 +1,133 @@
+"""The results dataset (xarray) of a run, with units and long names on every variable, and its files.
+
+Dimensions: ``time`` (s), ``blade`` (index), ``section`` (Gauss point radius, m). SI variables carry SI units;
+a few variables are repeated in the field's customary units (ft, kt, deg) with the unit in their name.
+docs/outputs.md lists every variable; ``output_table_markdown`` generates that list.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+from .assembly import D, N_DIAG
+
+FT = 0.3048
+KT = 1852.0 / 3600.0
+RAD2DEG = 180.0 / np.pi
+PHASES = ["ground", "climb", "hover", "conversion", "cruise"]
+
+
+def _var(ds, name, dims, data, units, long_name):
+    ds[name] = (dims, np.asarray(data))
+    ds[name].attrs.update(units=units, long_name=long_name)
+
+
+def build_dataset(rec, attrs: dict | None = None) -> xr.Dataset:
+    info = rec.info
+    nq, nb = info.n_q, info.n_blades
+    s = info.slices
+    q, qd = rec.y[:, s["q"]], rec.y[:, s["qdot"]]
+    g = rec.diag
+    ds = xr.Dataset(coords=dict(time=("time", rec.t), blade=("blade", np.arange(nb)),
+                                section=("section", info.radii)))
+    ds["time"].attrs.update(units="s", long_name="simulated time")
+    ds["blade"].attrs.update(units="1", long_name="blade index (blade k at azimuth psi + 2 pi k / n_blades)")
+    ds["section"].attrs.update(units="m", long_name="radius of the Gauss point")
+    T, dims_b, dims_bs = ("time",), ("time", "blade"), ("time", "blade", "section")
+    beta = q[:, 4::3][:, :nb]
+    theta = q[:, 5::3][:, :nb]
+    zeta = q[:, 6::3][:, :nb]
+    rows = [
+        ("x", T, q[:, 0], "m", "horizontal position of the fuselage (forward)"),
+        ("altitude", T, q[:, 1] - info.static_z, "m", "altitude of the fuselage above its start (at rest on the gear)"),
+        ("altitude_ft", T, (q[:, 1] - info.static_z) / FT, "ft", "altitude of the fuselage above its start"),
+        ("u", T, qd[:, 0], "m/s", "forward velocity"),
+        ("w", T, qd[:, 1], "m/s", "vertical velocity (up)"),
+        ("speed_kt", T, qd[:, 0] / KT, "kt", "forward speed"),
+        ("tilt", T, q[:, 2] * RAD2DEG, "deg", "wing tilt angle delta (0 = helicopter mode)"),
+        ("tilt_rate", T, qd[:, 2] * RAD2DEG, "deg/s", "wing tilt rate"),
+        ("azimuth", T, q[:, 3], "rad", "rotor azimuth psi of blade 0 (unwrapped)"),
+        ("rotor_speed", T, qd[:, 3], "rad/s", "rotor speed Omega"),
+        ("collective", T, theta[:, 0] * RAD2DEG, "deg", "collective pitch theta_0 at 0.75 R"),
+        ("thrust", T, g[:, D["thrust"]], "N", "rotor thrust along the shaft (blade aerodynamic loads)"),
+        ("thrust_command", T, g[:, D["thrust_cmd"]], "N", "commanded thrust T* (limited)"),
+        ("thrust_command_raw", T, g[:, D["thrust_raw"]], "N", "commanded thrust before limiting"),
+        ("CT", T, g[:, D["CT"]], "1", "thrust coefficient C_T = T / (rho A (Omega R)^2)"),
+        ("CT_command", T, g[:, D["CT_cmd"]], "1", "commanded thrust coefficient C_T*"),
+        ("induced_velocity", T, g[:, D["v0"]], "m/s", "uniform induced velocity v0 along -n (Pitt-Peters state)"),
+        ("advance_ratio", T, g[:, D["mu"]], "1", "in-plane advance ratio mu = V_ip / (Omega R)"),
+        ("axial_velocity", T, g[:, D["V_ax"]], "m/s", "hub velocity along the shaft relative to the air"),
+        ("inplane_velocity", T, g[:, D["V_ip"]], "m/s", "hub velocity in the disk plane relative to the air"),
+        ("rotor_force_x", T, g[:, D["rotor_Fx"]], "N", "rotor aerodynamic force along inertial X"),
+        ("rotor_force_z", T, g[:, D["rotor_Fz"]], "N", "rotor aerodynamic force along inertial Z"),
+        ("shaft_torque", T, g[:, D["shaft_torque"]], "N m", "rotor shaft torque (multiplier of the azimuth drive)"),
+        ("rotor_power", T, g[:, D["rotor_power"]], "W", "shaft power = shaft torque x Omega"),
+        ("tilt_torque", T, g[:, D["tilt_torque"]], "N m", "tilt actuator torque (multiplier of the tilt drive)"),
+        ("wing_lift", T, g[:, D["wing_lift"]], "N", "wing lift (perpendicular to the flow; sign of its Z part)"),
+        ("wing_drag", T, g[:, D["wing_drag"]], "N", "wing drag (along the flow)"),
+        ("wing_alpha", T, g[:, D["wing_alpha"]] * RAD2DEG, "deg", "wing angle of attack at the aerodynamic centre"),
+        ("wing_force_x", T, g[:, D["wing_Fx"]], "N", "wing aerodynamic force along X"),
+        ("wing_force_z", T, g[:, D["wing_Fz"]], "N", "wing aerodynamic force along Z"),
+        ("fuselage_force_x", T, g[:, D["fus_Fx"]], "N", "fuselage drag along X"),
+        ("fuselage_force_z", T, g[:, D["fus_Fz"]], "N", "fuselage drag along Z"),
+        ("gear_force_x", T, g[:, D["gear_Fx"]], "N", "landing gear force along X"),
+        ("gear_force_z", T, g[:, D["gear_Fz"]], "N", "landing gear force along Z"),
+        ("speed_law_weight", T, g[:, D["speed_weight"]], "1", "weight of the speed law in the thrust command"),
+        ("collective_limit", T, g[:, D["coll_limit"]], "1", "collective limit active: +1 upper, -1 lower, 0 none"),
+        ("collective_acceleration", T, g[:, D["theta0_ddot"]] * RAD2DEG, "deg/s^2", "collective acceleration"),
+        ("altitude_command", T, g[:, D["yc"]], "m", "desired altitude y_c"),
+        ("altitude_command_ft", T, g[:, D["yc"]] / FT, "ft", "desired altitude y_c"),
+        ("speed_command", T, rec.y[:, s["U_c"]], "m/s", "filtered cruise-speed command U_c"),
+        ("tilt_drift", T, q[:, 2] - g[:, D["delta_sched"]], "rad", "driving-constraint drift of the wing tilt"),
+        ("azimuth_drift", T, q[:, 3] - g[:, D["psi_sched"]], "rad", "driving-constraint drift of the azimuth"),
+        ("phase", T, g[:, D["phase"]].astype(np.int8), "1", "flight phase: " + ", ".join(
+            f"{i} {n}" for i, n in enumerate(PHASES))),
+        ("flap", dims_b, beta * RAD2DEG, "deg", "flap angle beta (tip toward +n)"),
+        ("lag", dims_b, zeta * RAD2DEG, "deg", "lag angle zeta (back, against the rotation)"),
+        ("pitch", dims_b, theta * RAD2DEG, "deg", "blade pitch theta (leading edge up)"),
+        ("pitch_drift", dims_b, (theta - theta[:, :1]) , "rad", "pitch driving-constraint drift from blade 0"),
+        ("pitch_link_moment", dims_b, g[:, N_DIAG:N_DIAG + nb], "N m", "pitch-link moment (pitch drive multiplier)"),
+        ("section_alpha", dims_bs, rec.sec[..., 0] * RAD2DEG, "deg", "section angle of attack"),
+        ("section_speed", dims_bs, rec.sec[..., 1], "m/s", "section speed relative to the air"),
+        ("section_CN", dims_bs, rec.sec[..., 2], "1", "section normal-force coefficient"),
+        ("section_CC", dims_bs, rec.sec[..., 3], "1", "section chord-force coefficient"),
+        ("section_normal_force", dims_bs, rec.sec[..., 5], "N/m", "section normal force per unit span"),
+    ]
+    for name, dims, data, units, long_name in rows:
+        _var(ds, name, dims, data, units, long_name)
+    ds.attrs.update(
+        title="tiltwing simulation results",
+        conventions="CF-1.8 style units; inertial X forward, Z up; see docs/outputs.md",
+        complete=1,
+    )
+    if attrs:
+        ds.attrs.update({k: v for k, v in attrs.items() if v is not None})
+    return ds
+
+
+def write_netcdf(ds: xr.Dataset, path: Path) -> None:
+    ds.to_netcdf(path, engine="h5netcdf")
+
+
+def write_csv(ds: xr.Dataset, path: Path) -> None:
+    """Time series as one CSV: scalar variables, then per-blade variables as name_k; units in the header."""
+    cols, header = [ds["time"].values], ["time [s]"]
+    for name, v in ds.data_vars.items():
+        if v.dims == ("time",):
+            cols.append(v.values)
+            header.append(f"{name} [{v.attrs.get('units', '')}]")
+        elif v.dims == ("time", "blade"):
+            for k in range(v.shape[1]):
+                cols.append(v.values[:, k])
+                header.append(f"{name}_{k} [{v.attrs.get('units', '')}]")
+    np.savetxt(path, np.column_stack(cols), delimiter=",", header=",".join(header), comments="")
+
+
+def output_table_markdown(ds: xr.Dataset) -> str:
+    lines = ["| variable | dims | units | meaning |", "|---|---|---|---|"]
+    for name, v in ds.data_vars.items():
+        lines.append(f"| {name} | {', '.join(v.dims)} | {v.attrs.get('units', '')} | {v.attrs.get('long_name', '')} |")
+    return "\n".join(lines)
