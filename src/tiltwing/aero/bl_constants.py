@@ -1,0 +1,159 @@
+"""Beddoes-Leishman constants of the NACA 0012 as Mach tables, packed in one flat float64 array.
+
+Source
+------
+physics.md 3.3-3.4; Leishman & Nguyen 1990 (AIAA J. 28(5)) for the indicial constants; Leishman & Crouse 1989
+(AIAA 89-0022) NACA 0012 separation and moment constants as transcribed in public Beddoes-Leishman codes
+(e.g. L. Pancini's input_NACA0012, L. Pla Olea's BL state-space scripts):
+
+    M        0.3     0.4     0.5     0.6     0.7
+    alpha1   15.25   12.5    10.5    8.5     5.6     deg   (angle where f = 0.7)
+    S1       3.0     3.25    3.5     4.0     4.5     deg
+    S2       2.3     1.6     1.2     0.7     0.5     deg
+    K0       0.0025  0.006   0.02    0.038   0.03          (aerodynamic centre ahead of c/4, fraction of c)
+    K1      -0.135  -0.135  -0.125  -0.12   -0.09
+    K2       0.04    0.05    0.04    0.04    0.15
+    eta      0.965   0.96    0.96    0.96    0.96          (0.3/0.4 from physics.md; held at 0.96 above)
+    C_D0     0.0064 at every Mach [ours: the packaged Sheldahl-Klimas cd(0) at Re = 5e6, inside physics.md's
+             0.005-0.012 band; it makes the steady drag at alpha = 0 equal the static table's]
+    C_M0    -0.0037 at every Mach
+
+Below M = 0.3 and above M = 0.7 the values are held (the kernel clamps the Mach number to the table's ends).
+
+Indicial constants (Leishman & Nguyen 1990; physics.md 3.3), the same in every row:
+    A1 = 0.3, b1 = 0.14, A2 = 0.7, b2 = 0.53 (Beddoes' compressible fit, phi(0) = 1 - A1 - A2 = 0).
+Option ``indicial="jones"``: R.T. Jones' Wagner fit A1 = 0.165, b1 = 0.0455, A2 = 0.335, b2 = 0.3 with the
+direct part 1 - A1 - A2 = 0.5 (phi(0) = 1/2, incompressible).  Its circulatory frequency response is within
+2.1 % and 1.3 deg of Theodorsen's C(k) for 0.01 <= k <= 2; the Beddoes fit is not (see docs/aerodynamics.md).
+
+Lift slope: C_Na(M) = C_Na0 / beta_M, beta_M = sqrt(1 - M^2).  C_Na0 = 6.3025 /rad = 0.110 /deg, the slope of the
+packaged Sheldahl-Klimas Re = 5e6 table, which is exactly linear (cl = 0.110 alpha_deg) for |alpha| <= 10 deg;
+``c_na0_from_table`` recomputes it by least squares for another table.  (Thin-airfoil theory's 2 pi = 6.283 is
+0.3 % lower.)
+
+Time-constant factor (argument ``tc_factor`` of the section kernel, not in this table): multiplies K_a T_I and
+K_q T_I.  Default 0.75 as in OpenFAST UnsteadyAero (and in Leishman's later papers); 1.0 is the original
+Leishman-Nguyen 1990 value.  It changes only the decay rate of the impulsive (non-circulatory) loads, not their
+initial value 4 dalpha / M.
+
+Layout of ``bl_table`` (rows = Mach points, ascending; columns by the COL_* indices below):
+    0 M, 1 alpha1 (rad), 2 S1 (rad), 3 S2 (rad), 4 K0, 5 K1, 6 K2, 7 eta, 8 C_D0, 9 C_M0, 10 C_Na0 (/rad),
+    11 A1, 12 b1, 13 A2, 14 b2
+Units: SI (angles in rad).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+
+__all__ = [
+    "MACH_POINTS", "DEFAULT_TIME_CONSTANT_FACTOR", "C_NA0_NACA0012", "N_COLS",
+    "COL_MACH", "COL_ALPHA1", "COL_S1", "COL_S2", "COL_K0", "COL_K1", "COL_K2", "COL_ETA", "COL_CD0", "COL_CM0",
+    "COL_CNA0", "COL_A1", "COL_B1", "COL_A2", "COL_B2",
+    "make_bl_table", "bl_table", "bl_at_mach", "bl_bracket", "c_na0_from_table",
+]
+
+COL_MACH, COL_ALPHA1, COL_S1, COL_S2, COL_K0, COL_K1, COL_K2, COL_ETA, COL_CD0, COL_CM0 = range(10)
+COL_CNA0, COL_A1, COL_B1, COL_A2, COL_B2 = range(10, 15)
+N_COLS = 15
+
+MACH_POINTS = (0.3, 0.4, 0.5, 0.6, 0.7)
+_ALPHA1_DEG = (15.25, 12.5, 10.5, 8.5, 5.6)
+_S1_DEG = (3.0, 3.25, 3.5, 4.0, 4.5)
+_S2_DEG = (2.3, 1.6, 1.2, 0.7, 0.5)
+_K0 = (0.0025, 0.006, 0.02, 0.038, 0.03)
+_K1 = (-0.135, -0.135, -0.125, -0.12, -0.09)
+_K2 = (0.04, 0.05, 0.04, 0.04, 0.15)
+_ETA = (0.965, 0.96, 0.96, 0.96, 0.96)
+
+DEFAULT_TIME_CONSTANT_FACTOR = 0.75
+"""Factor on K_a T_I and K_q T_I (OpenFAST UnsteadyAero uses 0.75; Leishman & Nguyen 1990: 1.0)."""
+
+C_NA0_NACA0012 = 0.11 * 180.0 / math.pi
+"""6.3025 /rad: incompressible lift slope of the packaged Sheldahl-Klimas NACA 0012 table."""
+
+CD0_NACA0012 = 0.0064
+CM0_NACA0012 = -0.0037
+
+INDICIAL = {
+    "beddoes": (0.3, 0.14, 0.7, 0.53),   # Leishman & Nguyen 1990 (physics.md 3.3), phi(0) = 0
+    "jones": (0.165, 0.0455, 0.335, 0.3),  # R.T. Jones (1938) Wagner fit, phi(0) = 1/2
+}
+
+
+def make_bl_table(c_na0: float = C_NA0_NACA0012, cd0: float = CD0_NACA0012, cm0: float = CM0_NACA0012,
+                  indicial: str | tuple = "beddoes") -> np.ndarray:
+    """Build the (5, N_COLS) float64 Beddoes-Leishman table (module docstring) -- build time, numpy.
+
+    indicial: "beddoes" (default, A1=0.3 b1=0.14 A2=0.7 b2=0.53), "jones", or a tuple (A1, b1, A2, b2).
+    """
+    if isinstance(indicial, str):
+        try:
+            A1, b1, A2, b2 = INDICIAL[indicial]
+        except KeyError:
+            raise ValueError(f"indicial must be one of {sorted(INDICIAL)} or a tuple, got {indicial!r}") from None
+    else:
+        A1, b1, A2, b2 = (float(v) for v in indicial)
+    if not (b1 > 0 and b2 > 0 and A1 >= 0 and A2 >= 0 and A1 + A2 <= 1.0 + 1e-12):
+        raise ValueError("indicial constants need b1, b2 > 0, A1, A2 >= 0, A1 + A2 <= 1")
+    if not c_na0 > 0:
+        raise ValueError("c_na0 must be positive")
+    n = len(MACH_POINTS)
+    t = np.empty((n, N_COLS))
+    for i in range(n):
+        t[i, COL_MACH] = MACH_POINTS[i]
+        t[i, COL_ALPHA1] = math.radians(_ALPHA1_DEG[i])
+        t[i, COL_S1] = math.radians(_S1_DEG[i])
+        t[i, COL_S2] = math.radians(_S2_DEG[i])
+        t[i, COL_K0] = _K0[i]
+        t[i, COL_K1] = _K1[i]
+        t[i, COL_K2] = _K2[i]
+        t[i, COL_ETA] = _ETA[i]
+        t[i, COL_CD0] = cd0
+        t[i, COL_CM0] = cm0
+        t[i, COL_CNA0] = c_na0
+        t[i, COL_A1] = A1
+        t[i, COL_B1] = b1
+        t[i, COL_A2] = A2
+        t[i, COL_B2] = b2
+    return np.ascontiguousarray(t)
+
+
+bl_table = make_bl_table()
+"""The default table: NACA 0012, Beddoes indicial constants, C_Na0 = 6.3025 /rad, C_D0 = 0.0064."""
+
+
+def c_na0_from_table(table, alpha_max_deg: float = 6.0, row: int = 0) -> float:
+    """Least-squares slope (through the origin) of cl(alpha) over |alpha| <= alpha_max_deg, /rad."""
+    a = table.alpha
+    sel = np.abs(a) <= math.radians(alpha_max_deg) + 1e-12
+    x, y = a[sel], table.cl[row, sel]
+    return float(np.dot(x, y) / np.dot(x, x))
+
+
+@numba.njit(cache=True, _nrt=False)
+def bl_bracket(M, bl_table):
+    """(i, t): row index and weight for linear interpolation in Mach, clamped at the table ends."""
+    n = bl_table.shape[0]
+    if n == 1 or M <= bl_table[0, 0]:
+        return 0, 0.0
+    if M >= bl_table[n - 1, 0]:
+        return n - 2, 1.0
+    i = 0
+    while i < n - 2 and bl_table[i + 1, 0] <= M:
+        i += 1
+    return i, (M - bl_table[i, 0]) / (bl_table[i + 1, 0] - bl_table[i, 0])
+
+
+@numba.njit(cache=True)
+def bl_at_mach(M, bl_table, out):
+    """Write the Beddoes-Leishman constants at Mach M (linear in Mach, clamped) into out (N_COLS,)."""
+    i, t = bl_bracket(M, bl_table)
+    n = bl_table.shape[0]
+    j = i + 1 if n > 1 else i
+    for c in range(bl_table.shape[1]):
+        out[c] = (1.0 - t) * bl_table[i, c] + t * bl_table[j, c]
+    out[0] = M

@@ -1,0 +1,134 @@
+"""Blade-element loads: Gauss-Legendre sections on rigid blades, reduced to a force and a couple at each blade CM.
+
+Equations (physics.md 3.1-3.2; docs/architecture.md, section frame and velocity)
+--------------------------------------------------------------------------------
+For blade b with rotation R (blade frame -> world; columns e1 = r, e2 = t, e3 = n), CM position p, velocity v and
+angular velocity w (world), and Gauss point j at r_j (blade frame, from the CM, on the pitch axis = quarter
+chord) with twist tw_j and weight w_j (m):
+
+    v_j   = v + w x (R r_j)                               point velocity (world)
+    W_j   = v_air - v_j,  W_b = R^T W_j                   relative air velocity, blade frame
+    c_j   = (0, cos tw, sin tw),  n_j = (0, -sin tw, cos tw)   section chord (toward the LE) and normal axes,
+                                                          blade frame (the blade frame turned by tw about e1)
+    U_T   = -W_b . c_j,  U_P = W_b . n_j,  pitch rate = w . e1   (spanwise flow dropped)
+    (F_N, F_C, M) = section_loads(...)                    per unit span (section.py)
+    F_b   = sum_j w_j (F_N n_j + F_C c_j)                 blade frame
+    M_b   = sum_j w_j (r_j x (F_N n_j + F_C c_j) + M e1)  couple about the CM, blade frame
+    F_out = R F_b,  M_out = R M_b                         world (N, N m)
+
+The section frame of each point is a constant rotation of the blade frame (twist about e1), so nothing is
+precomputed per call; the twist's cosine and sine are evaluated in place.  sec_out[b, j] =
+(alpha, V, C_N, C_C, C_M, F_N, F_C, M).
+
+Gauss points: ``gauss_points(r_root, r_tip, n)`` maps the n-point Gauss-Legendre rule on [-1, 1] to the
+aerodynamic span [r_root, r_tip] (m), weights in m (they sum to r_tip - r_root); exact for polynomials of degree
+2n - 1 in r.
+
+Units: SI (m, m/s, rad, N, N m).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+
+from .section import section_loads
+
+__all__ = ["gauss_points", "blade_element_loads"]
+
+
+def gauss_points(r_root: float, r_tip: float, n: int = 8) -> tuple[np.ndarray, np.ndarray]:
+    """(radii [m], weights [m]) of the n-point Gauss-Legendre rule over [r_root, r_tip] (build time, numpy)."""
+    if not (r_tip > r_root) or n < 1:
+        raise ValueError(f"gauss_points: need r_tip > r_root and n >= 1, got {r_root}, {r_tip}, {n}")
+    xi, wi = np.polynomial.legendre.leggauss(int(n))
+    half = 0.5 * (r_tip - r_root)
+    mid = 0.5 * (r_tip + r_root)
+    return np.ascontiguousarray(mid + half * xi), np.ascontiguousarray(half * wi)
+
+
+@numba.njit(cache=True, _nrt=False)
+def blade_element_loads(R_blades, p_cm, v_cm, w_blade, v_air, pt_r, pt_twist, pt_weight, chord, rho, a_sound,
+                        bl_table, tab_alpha, tab_mach, tab_cl, tab_cd, tab_cm, tc_factor, fade_speed, blend_lo,
+                        blend_hi, x, xdot, F_out, M_out, sec_out):
+    """Force F_out (nb,3) [N] and couple about each blade CM M_out (nb,3) [N m], world; writes xdot, sec_out.
+
+    p_cm is part of the contract (blade CM positions) but the loads need only velocities: the couple is
+    taken about the CM itself.
+    """
+    nb = R_blades.shape[0]
+    npt = pt_r.shape[0]
+    for b in range(nb):
+        R00 = R_blades[b, 0, 0]
+        R01 = R_blades[b, 0, 1]
+        R02 = R_blades[b, 0, 2]
+        R10 = R_blades[b, 1, 0]
+        R11 = R_blades[b, 1, 1]
+        R12 = R_blades[b, 1, 2]
+        R20 = R_blades[b, 2, 0]
+        R21 = R_blades[b, 2, 1]
+        R22 = R_blades[b, 2, 2]
+        wx = w_blade[b, 0]
+        wy = w_blade[b, 1]
+        wz = w_blade[b, 2]
+        # pitch rate: angular velocity along e1 (world e1 = column 0 of R)
+        pitch_rate = wx * R00 + wy * R10 + wz * R20
+        # relative air at the CM, blade frame
+        Wx = v_air[0] - v_cm[b, 0]
+        Wy = v_air[1] - v_cm[b, 1]
+        Wz = v_air[2] - v_cm[b, 2]
+        W1 = R00 * Wx + R10 * Wy + R20 * Wz
+        W2 = R01 * Wx + R11 * Wy + R21 * Wz
+        W3 = R02 * Wx + R12 * Wy + R22 * Wz
+        # angular velocity in the blade frame: v_j = v + w x (R r) = R (R^T v + w_b x r)
+        wb1 = pitch_rate
+        wb2 = R01 * wx + R11 * wy + R21 * wz
+        wb3 = R02 * wx + R12 * wy + R22 * wz
+        Fb1 = 0.0
+        Fb2 = 0.0
+        Fb3 = 0.0
+        Mb1 = 0.0
+        Mb2 = 0.0
+        Mb3 = 0.0
+        for j in range(npt):
+            r1 = pt_r[j, 0]
+            r2 = pt_r[j, 1]
+            r3 = pt_r[j, 2]
+            # W_b at the point = W_b(CM) - w_b x r
+            Wp1 = W1 - (wb2 * r3 - wb3 * r2)
+            Wp2 = W2 - (wb3 * r1 - wb1 * r3)
+            Wp3 = W3 - (wb1 * r2 - wb2 * r1)
+            ct = math.cos(pt_twist[j])
+            st = math.sin(pt_twist[j])
+            # chord c = (0, ct, st), normal n = (0, -st, ct) in the blade frame
+            U_T = -(ct * Wp2 + st * Wp3)
+            U_P = -st * Wp2 + ct * Wp3
+            FN, FC, MM, alpha, V, CN, CC, CM = section_loads(
+                U_T, U_P, pitch_rate, chord, rho, a_sound, x[b, j], xdot[b, j], bl_table, tab_alpha, tab_mach,
+                tab_cl, tab_cd, tab_cm, tc_factor, fade_speed, blend_lo, blend_hi)
+            so = sec_out[b, j]
+            so[0] = alpha
+            so[1] = V
+            so[2] = CN
+            so[3] = CC
+            so[4] = CM
+            so[5] = FN
+            so[6] = FC
+            so[7] = MM
+            wj = pt_weight[j]
+            f2 = wj * (-FN * st + FC * ct)
+            f3 = wj * (FN * ct + FC * st)
+            Fb2 += f2
+            Fb3 += f3
+            # r x f with f = (0, f2, f3), plus the section couple along e1
+            Mb1 += r2 * f3 - r3 * f2 + wj * MM
+            Mb2 += -r1 * f3
+            Mb3 += r1 * f2
+        F_out[b, 0] = R00 * Fb1 + R01 * Fb2 + R02 * Fb3
+        F_out[b, 1] = R10 * Fb1 + R11 * Fb2 + R12 * Fb3
+        F_out[b, 2] = R20 * Fb1 + R21 * Fb2 + R22 * Fb3
+        M_out[b, 0] = R00 * Mb1 + R01 * Mb2 + R02 * Mb3
+        M_out[b, 1] = R10 * Mb1 + R11 * Mb2 + R12 * Mb3
+        M_out[b, 2] = R20 * Mb1 + R21 * Mb2 + R22 * Mb3

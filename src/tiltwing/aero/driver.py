@@ -1,0 +1,199 @@
+"""Standalone airfoil driver: time histories of the motion in, section coefficients out (same section kernel).
+
+Integration (exact exponential update, first-order hold)
+--------------------------------------------------------
+The section's state equation is diagonal and linear in the states: xdot_i = l_i(t) x_i + g_i(t), where l_i and
+g_i depend only on the inputs (U_T, U_P, pitch rate) -- ``section.section_state_coefficients`` returns them,
+fade included.  Over a step h from t_n to t_n+1 the driver takes l_i constant at the mean of its end values and
+g_i linear between its end values (first-order hold) and integrates exactly:
+
+    z = l h,   E = e^z
+    x(t_n+1) = E x(t_n) + g_n (E - 1)/l + (g_n+1 - g_n) (E - 1 - z)/(l z)       (series for |z| < 1e-6)
+
+Exact for constant speed and piecewise-linear inputs, second order otherwise, and unconditionally stable:
+the impulsive states' time constant K_a T_I (about 1 ms) need not be resolved.  The outputs at every sample are
+then ``section_loads`` evaluated with the updated states.  The time grid may be non-uniform.
+
+Conventions: alpha in rad, V in m/s (the section sees U_T = V cos alpha, U_P = V sin alpha), pitch rate in
+rad/s (default: d alpha / dt of the unwrapped alpha by second-order differences, i.e. a pitching airfoil; pass
+0 for a pure plunge-equivalent angle change).  C_L = C_N cos a + C_C sin a, C_D = C_N sin a - C_C cos a.
+
+Units: SI.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numba
+import numpy as np
+
+from .bl_constants import DEFAULT_TIME_CONSTANT_FACTOR, bl_table as _default_bl_table
+from .section import (
+    DEFAULT_BLEND_HI, DEFAULT_BLEND_LO, DEFAULT_FADE_SPEED, effective_angle, section_loads,
+    section_state_coefficients,
+)
+from .tables import AirfoilTable, naca0012
+
+__all__ = ["SectionHistory", "HarmonicPitch", "run_section", "run_section_uv", "harmonic_pitch",
+           "integrate_section_history"]
+
+
+@numba.njit(cache=True)
+def integrate_section_history(t, U_T, U_P, pitch_rate, chord, rho, a_sound, x0, bl_table, tab_alpha, tab_mach,
+                              tab_cl, tab_cd, tab_cm, tc_factor, fade_speed, blend_lo, blend_hi, work, states_out,
+                              sec_out, alpha_E_out):
+    """Exact exponential (first-order-hold) integration of the section states over the samples t (module doc).
+
+    work (5, 4) scratch; states_out (n, 4); sec_out (n, 8) = (F_N, F_C, M, alpha, V, C_N, C_C, C_M);
+    alpha_E_out (n,).
+    """
+    n = t.shape[0]
+    lam0 = work[0]
+    g0 = work[1]
+    lam1 = work[2]
+    g1 = work[3]
+    xdot = work[4]
+    for k in range(4):
+        states_out[0, k] = x0[k]
+    section_state_coefficients(U_T[0], U_P[0], pitch_rate[0], chord, a_sound, bl_table, tc_factor, fade_speed,
+                               blend_hi, lam0, g0)
+    r = section_loads(U_T[0], U_P[0], pitch_rate[0], chord, rho, a_sound, states_out[0], xdot, bl_table,
+                      tab_alpha, tab_mach, tab_cl, tab_cd, tab_cm, tc_factor, fade_speed, blend_lo, blend_hi)
+    for m in range(8):
+        sec_out[0, m] = r[m]
+    alpha_E_out[0] = effective_angle(U_T[0], U_P[0], pitch_rate[0], chord, a_sound, states_out[0], bl_table,
+                                     blend_hi)
+    for i in range(n - 1):
+        h = t[i + 1] - t[i]
+        section_state_coefficients(U_T[i + 1], U_P[i + 1], pitch_rate[i + 1], chord, a_sound, bl_table, tc_factor,
+                                   fade_speed, blend_hi, lam1, g1)
+        for k in range(4):
+            lam = 0.5 * (lam0[k] + lam1[k])
+            z = lam * h
+            if abs(z) < 1e-6:
+                E = 1.0 + z * (1.0 + 0.5 * z)
+                phi1 = h * (1.0 + z * (0.5 + z / 6.0))
+                phi2 = h * (0.5 + z * (1.0 / 6.0 + z / 24.0))
+            else:
+                E = math.exp(z)
+                phi1 = (E - 1.0) / lam
+                phi2 = (E - 1.0 - z) / (lam * z)
+            states_out[i + 1, k] = E * states_out[i, k] + g0[k] * phi1 + (g1[k] - g0[k]) * phi2
+            lam0[k] = lam1[k]
+            g0[k] = g1[k]
+        r = section_loads(U_T[i + 1], U_P[i + 1], pitch_rate[i + 1], chord, rho, a_sound, states_out[i + 1], xdot,
+                          bl_table, tab_alpha, tab_mach, tab_cl, tab_cd, tab_cm, tc_factor, fade_speed, blend_lo,
+                          blend_hi)
+        for m in range(8):
+            sec_out[i + 1, m] = r[m]
+        alpha_E_out[i + 1] = effective_angle(U_T[i + 1], U_P[i + 1], pitch_rate[i + 1], chord, a_sound,
+                                             states_out[i + 1], bl_table, blend_hi)
+
+
+@dataclass(frozen=True)
+class SectionHistory:
+    """Driver output, one entry per time sample (SI; angles in rad; loads per unit span)."""
+
+    t: np.ndarray
+    alpha: np.ndarray
+    V: np.ndarray
+    C_N: np.ndarray
+    C_C: np.ndarray
+    C_M: np.ndarray
+    C_L: np.ndarray
+    C_D: np.ndarray
+    alpha_E: np.ndarray
+    states: np.ndarray  # (n, 4): xi1, xi2, x3, eta4 (section.py)
+    F_N: np.ndarray
+    F_C: np.ndarray
+    M: np.ndarray
+
+
+@dataclass(frozen=True)
+class HarmonicPitch:
+    """alpha(t) = mean + amplitude sin(omega t), omega = 2 V k / c, at constant V = mach a (SI, rad)."""
+
+    t: np.ndarray
+    alpha: np.ndarray
+    pitch_rate: np.ndarray
+    V: float
+    omega: float
+    k: float
+    mach: float
+    points_per_cycle: int
+
+
+def harmonic_pitch(mean, amplitude, k, mach, chord, cycles=6, points_per_cycle=400, a_sound=340.3) -> HarmonicPitch:
+    """Sinusoidal pitch about the quarter chord: mean, amplitude in rad, reduced frequency k = omega c / (2 V)."""
+    V = float(mach) * float(a_sound)
+    if not (V > 0 and k > 0 and chord > 0 and cycles >= 1 and points_per_cycle >= 8):
+        raise ValueError("harmonic_pitch: need mach, k, chord > 0, cycles >= 1, points_per_cycle >= 8")
+    omega = 2.0 * V * float(k) / float(chord)
+    n = int(cycles) * int(points_per_cycle) + 1
+    t = np.linspace(0.0, int(cycles) * 2.0 * math.pi / omega, n)
+    alpha = mean + amplitude * np.sin(omega * t)
+    rate = amplitude * omega * np.cos(omega * t)
+    return HarmonicPitch(t=t, alpha=alpha, pitch_rate=rate, V=V, omega=omega, k=float(k), mach=float(mach),
+                         points_per_cycle=int(points_per_cycle))
+
+
+def _options(options):
+    opts = dict(tc_factor=DEFAULT_TIME_CONSTANT_FACTOR, fade_speed=DEFAULT_FADE_SPEED, blend_lo=DEFAULT_BLEND_LO,
+                blend_hi=DEFAULT_BLEND_HI, bl_table=None, table=None, x0=None)
+    unknown = set(options) - set(opts)
+    if unknown:
+        raise TypeError(f"unknown option(s) {sorted(unknown)}; known: {sorted(opts)}")
+    opts.update(options)
+    if opts["bl_table"] is None:
+        opts["bl_table"] = _default_bl_table
+    if opts["table"] is None:
+        opts["table"] = naca0012()
+    if not isinstance(opts["table"], AirfoilTable):
+        raise TypeError("option 'table' must be an AirfoilTable")
+    return opts
+
+
+def run_section_uv(t, U_T, U_P, chord, a_sound=340.3, rho=1.225, pitch_rate=0.0, **options) -> SectionHistory:
+    """General form: time histories of U_T, U_P (m/s) and the pitch rate (rad/s, array or scalar)."""
+    t = np.ascontiguousarray(t, dtype=np.float64)
+    n = t.size
+    if n < 1 or t.ndim != 1 or (n > 1 and not np.all(np.diff(t) > 0)):
+        raise ValueError("t must be a 1-D strictly increasing array")
+    U_T = np.ascontiguousarray(np.broadcast_to(np.asarray(U_T, dtype=np.float64), (n,)))
+    U_P = np.ascontiguousarray(np.broadcast_to(np.asarray(U_P, dtype=np.float64), (n,)))
+    rate = np.ascontiguousarray(np.broadcast_to(np.asarray(pitch_rate, dtype=np.float64), (n,)))
+    o = _options(options)
+    tab = o["table"]
+    x0 = np.zeros(4) if o["x0"] is None else np.ascontiguousarray(o["x0"], dtype=np.float64).reshape(4)
+    states = np.empty((n, 4))
+    sec = np.empty((n, 8))
+    aE = np.empty(n)
+    work = np.zeros((5, 4))
+    integrate_section_history(t, U_T, U_P, rate, float(chord), float(rho), float(a_sound), x0,
+                              np.ascontiguousarray(o["bl_table"], dtype=np.float64), *tab.arrays,
+                              float(o["tc_factor"]), float(o["fade_speed"]), float(o["blend_lo"]),
+                              float(o["blend_hi"]), work, states, sec, aE)
+    alpha = sec[:, 3]
+    CN, CC = sec[:, 5], sec[:, 6]
+    ca, sa = np.cos(alpha), np.sin(alpha)
+    return SectionHistory(t=t, alpha=alpha, V=sec[:, 4], C_N=CN, C_C=CC, C_M=sec[:, 7], C_L=CN * ca + CC * sa,
+                          C_D=CN * sa - CC * ca, alpha_E=aE, states=states, F_N=sec[:, 0], F_C=sec[:, 1],
+                          M=sec[:, 2])
+
+
+def run_section(t, alpha, V, chord, a_sound=340.3, rho=1.225, pitch_rate=None, **options) -> SectionHistory:
+    """Section response to a prescribed alpha(t) (rad) and speed V(t) (m/s, array or scalar).
+
+    pitch_rate: rad/s (array or scalar); default d(alpha)/dt (pitching airfoil).  Options: tc_factor (0.75),
+    fade_speed (1 m/s), blend_lo / blend_hi (22 / 32 deg, in rad), bl_table (bl_constants.bl_table), table
+    (AirfoilTable, default naca0012()), x0 (initial states, default 0).
+    """
+    t = np.asarray(t, dtype=np.float64)
+    alpha = np.broadcast_to(np.asarray(alpha, dtype=np.float64), t.shape)
+    V = np.broadcast_to(np.asarray(V, dtype=np.float64), t.shape)
+    if pitch_rate is None:
+        pitch_rate = np.gradient(np.unwrap(alpha), t) if t.size > 1 else 0.0
+    return run_section_uv(t, V * np.cos(alpha), V * np.sin(alpha), chord, a_sound=a_sound, rho=rho,
+                          pitch_rate=pitch_rate, **options)

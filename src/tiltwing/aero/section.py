@@ -1,0 +1,294 @@
+"""Unsteady section loads: Leishman-Nguyen 4-state attached flow + Kirchhoff static stall + full-circle table.
+
+Inputs (docs/architecture.md, section frame): U_T (m/s, > 0 when the air comes from the leading edge), U_P (m/s,
+> 0 when it comes from below), pitch_rate (rad/s, section rotation rate about +e1, nose-up > 0), chord c (m),
+rho (kg/m^3), a (speed of sound, m/s).  alpha = atan2(U_P, U_T) in (-pi, pi], V = sqrt(U_T^2 + U_P^2),
+M = min(V/a, 0.95), beta^2 = 1 - M^2.  Outputs per unit span, about the quarter chord: F_N (N/m, along +n_s),
+F_C (N/m, along +c, toward the leading edge), M (N m/m, about +e1, nose-up).
+
+1. Input seen by the linear model [ours] (physics.md 3.5: the linear model sees an attached-range angle)
+    |alpha| <= blend_hi:          a_in = alpha,                         tau = 1
+    blend_hi < |alpha| < pi/2:    a_in = sign(alpha) blend_hi tau,      tau = (pi/2 - |alpha|)/(pi/2 - blend_hi)
+    |alpha| >= pi/2 (reverse):    a_in = 0,                             tau = 0
+    r_in = tau * pitch_rate.
+   Continuous over the whole circle (no jump at +-pi); outside |alpha| <= blend_hi the unsteady model has zero
+   weight (item 5), so a_in only shapes the memory with which a section re-enters the attached range.
+
+2. States (Leishman & Nguyen 1990 / physics.md 3.3, written for a variable speed) [states scaled: ours]
+    xi1' = -(2V/c) b1 beta^2 xi1 + (2V/c) a_in + r_in
+    xi2' = -(2V/c) b2 beta^2 xi2 + (2V/c) a_in + r_in
+    x3'  = -x3 / T_a + a_in,            T_a = k_tc K_a T_I,   K_a = 1/[(1-M) + pi beta M^2 (A1 b1 + A2 b2)]
+    eta4'= -eta4 / T_q + r_in,          T_q = k_tc K_q T_I,   K_q = 1/[(1-M) + 2 pi beta M^2 (A1 b1 + A2 b2)]
+    T_I = c/a, k_tc = tc_factor (0.75 default, see bl_constants).
+   At constant V these are exactly physics.md's x1..x4 with xi_j = (2V/c) x_j (j = 1, 2) and eta4 = (V/c) x4
+   (the q/2 input becomes (2V/c)(q/2) = pitch_rate).  The scaling makes the states dimensionless angles that stay
+   bounded as V -> 0 and gives the reduced-time (Wagner-consistent) form when V varies: physics.md's x1 ~ 1/V
+   would amplify its lift as V grows (d(V x1)/dt contains (dV/dt) x1).  Steady state: xi_j = alpha/(b_j beta^2).
+
+3. Attached-flow normal force, moment and effective angle
+    alpha_E = A0 (a_in + r_in c/(2V)) + beta^2 (A1 b1 xi1 + A2 b2 xi2),   A0 = 1 - A1 - A2 (0 for Beddoes' fit)
+    C_N^C   = C_Na alpha_E,  C_Na = C_Na0 / beta
+    impulsive, in force units (= 1/2 rho V^2 c times physics.md's (4/M) x3' + (1/M) x4'):
+    F_N^Ia  = 2 rho a V c x3'            F_N^Iq = (1/2) rho a c^2 eta4'
+
+4. Static-stall (Kirchhoff) correction at f = f(alpha_E) (physics.md 3.4, Leishman & Beddoes 1989)
+    f = 1 - 0.3 exp((|alpha_E| - alpha1)/S1)   (|alpha_E| <= alpha1),   0.04 + 0.66 exp((alpha1 - |alpha_E|)/S2)
+    C_N^f = C_Na ((1 + sqrt f)/2)^2 alpha_E
+    C_C^f = eta C_Na alpha_E^2 sqrt f
+    C_M^f = [K0 + K1 (1 - f) + K2 sin(pi f^2)] C_N^f + C_M0              [C_N^f here, see docs/aerodynamics.md]
+    profile drag C_D0 along the relative wind (C_D = C_N sin a - C_C cos a + C_D0 of physics.md 3.4):
+    F_N^bl = q_c (C_N^f + C_D0 sin a) + F_N^Ia + F_N^Iq,     q_c = (1/2) rho V^2 c
+    F_C^bl = q_c (C_C^f - C_D0 cos a)
+    M^bl   = q_c c C_M^f - (c/4) F_N^Ia - (7/12) c F_N^Iq - rho V c^3 C_Na r_in / 32
+   The last three are the piston-theory impulsive moments (normal-force impulse at mid chord; pitch-rate ratio
+   7/12, Leishman & Nguyen 1990) with the normal-force time constants, and the quasi-steady circulatory pitch
+   damping -C_Na q/16 (Leishman & Beddoes 1989) without its lag state -- the paper keeps 4 states only.
+
+5. Blend to the full-range static table (physics.md 3.5) [ours]
+    w = s((|alpha| - blend_lo)/(blend_hi - blend_lo)),  s(t) = 3t^2 - 2t^3 on [0, 1] (C1), defaults 22 / 32 deg
+    C_N^t = cl cos a + cd sin a,  C_C^t = cl sin a - cd cos a,  C_M^t = cm,  (cl, cd, cm) = table(alpha, M)
+    F = (1 - w) F^bl + w q_c C^t   (for F_N, F_C; M likewise with q_c c)
+
+6. Low speed (physics.md 3.6) [ours]
+    w_f = s(V / fade_speed) (1 when fade_speed <= 0); the loads are multiplied by w_f and so are the state
+    derivatives (xdot = w_f x'(model)): below fade_speed the loads fade C1-smoothly to zero and the states
+    freeze, exactly at V = 0.  All loads are formed in force units, so every term is bounded as V -> 0 (the
+    circulatory ones vanish like V^2, the impulsive like V or stay finite and are faded).
+    V <= 1e-9 m/s: every output is 0 (alpha = 0) and xdot = 0; never NaN.
+   Coefficients returned: C = F / q_c (0 when V <= 1e-9), i.e. those of the faded, blended loads.
+
+Units: SI (m, s, rad, N, kg/m^3).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba
+
+from .bl_constants import (
+    COL_A1, COL_A2, COL_ALPHA1, COL_B1, COL_B2, COL_CD0, COL_CM0, COL_CNA0, COL_ETA, COL_K0, COL_K1, COL_K2,
+    COL_S1, COL_S2, bl_bracket,
+)
+from .tables import table_lookup
+
+__all__ = [
+    "M_MAX", "V_EPS", "DEFAULT_FADE_SPEED", "DEFAULT_BLEND_LO", "DEFAULT_BLEND_HI",
+    "section_loads", "section_state_coefficients", "effective_angle", "kirchhoff_separation_point",
+    "smoothstep", "attached_range_input", "leishman_nguyen_time_constants",
+]
+
+M_MAX = 0.95
+"""Mach clamp for beta_M and the compressibility factors."""
+V_EPS = 1e-9
+"""m/s: at or below this speed the kernel returns zeros and holds the states."""
+DEFAULT_FADE_SPEED = 1.0
+DEFAULT_BLEND_LO = math.radians(22.0)
+DEFAULT_BLEND_HI = math.radians(32.0)
+
+_HALF_PI = 0.5 * math.pi
+
+
+@numba.njit(cache=True, _nrt=False)
+def smoothstep(t):
+    """C1 ramp s(t) = 3t^2 - 2t^3 on [0, 1], 0 below, 1 above."""
+    if t <= 0.0:
+        return 0.0
+    if t >= 1.0:
+        return 1.0
+    return t * t * (3.0 - 2.0 * t)
+
+
+@numba.njit(cache=True, _nrt=False)
+def kirchhoff_separation_point(a_abs, alpha1, S1, S2):
+    """Separation point f(|alpha|) of physics.md 3.4 (Leishman & Beddoes 1989 exponential fit)."""
+    if a_abs <= alpha1:
+        return 1.0 - 0.3 * math.exp((a_abs - alpha1) / S1)
+    return 0.04 + 0.66 * math.exp((alpha1 - a_abs) / S2)
+
+
+@numba.njit(cache=True, _nrt=False)
+def leishman_nguyen_time_constants(M, A1, b1, A2, b2, chord, a_sound, tc_factor):
+    """(T_a, T_q) = tc_factor (K_a, K_q) c / a  (Leishman & Nguyen 1990; physics.md 3.3)."""
+    beta = math.sqrt(1.0 - M * M)
+    s = A1 * b1 + A2 * b2
+    Ka = 1.0 / ((1.0 - M) + math.pi * beta * M * M * s)
+    Kq = 1.0 / ((1.0 - M) + 2.0 * math.pi * beta * M * M * s)
+    TI = chord / a_sound
+    return tc_factor * Ka * TI, tc_factor * Kq * TI
+
+
+@numba.njit(cache=True, _nrt=False)
+def attached_range_input(alpha, pitch_rate, blend_hi):
+    """(a_in, r_in, tau): the angle and pitch rate fed to the linear model (module docstring, item 1)."""
+    a_abs = abs(alpha)
+    if a_abs <= blend_hi:
+        return alpha, pitch_rate, 1.0
+    if a_abs < _HALF_PI:
+        tau = (_HALF_PI - a_abs) / (_HALF_PI - blend_hi)
+        return math.copysign(blend_hi * tau, alpha), pitch_rate * tau, tau
+    return 0.0, 0.0, 0.0
+
+
+@numba.njit(cache=True, _nrt=False)
+def _mach_interp(bl_table, i, t, col):
+    n = bl_table.shape[0]
+    if n == 1:
+        return bl_table[0, col]
+    return bl_table[i, col] + t * (bl_table[i + 1, col] - bl_table[i, col])
+
+
+@numba.njit(cache=True, _nrt=False)
+def _state_equation(U_T, U_P, pitch_rate, chord, a_sound, bl_table, tc_factor, fade_speed, blend_hi):
+    """Shared first half of the kernel: kinematics, Mach constants, the linear state equation x_i' = l_i x_i + g_i.
+
+    Returns (V, inv_V, alpha, M, beta2, i, t, A1, b1, A2, b2, a_in, r_in, w_f, l1, l2, l3, l4, g12, inv_c);
+    V > V_EPS assumed (g1 = g2 = g12, g3 = a_in, g4 = r_in).  Divisions are kept few: this runs 32 times per
+    right-hand side.
+    """
+    V = math.sqrt(U_T * U_T + U_P * U_P)
+    inv_V = 1.0 / V
+    alpha = math.atan2(U_P, U_T)
+    M = V / a_sound
+    if M > M_MAX:
+        M = M_MAX
+    i, t = bl_bracket(M, bl_table)
+    A1 = _mach_interp(bl_table, i, t, COL_A1)
+    b1 = _mach_interp(bl_table, i, t, COL_B1)
+    A2 = _mach_interp(bl_table, i, t, COL_A2)
+    b2 = _mach_interp(bl_table, i, t, COL_B2)
+    beta2 = 1.0 - M * M
+    beta = math.sqrt(beta2)
+    # 1/T_a = [(1-M) + pi beta M^2 (A1 b1 + A2 b2)] a / (k_tc c), likewise 1/T_q with 2 pi
+    s = math.pi * beta * M * M * (A1 * b1 + A2 * b2)
+    inv_c = 1.0 / chord
+    inv_tcTI = a_sound * inv_c / tc_factor
+    a_in, r_in, tau = attached_range_input(alpha, pitch_rate, blend_hi)
+    if V < fade_speed:
+        wf = smoothstep(V / fade_speed)
+    else:
+        wf = 1.0
+    two_v_c = 2.0 * V * inv_c
+    l1 = -two_v_c * b1 * beta2
+    l2 = -two_v_c * b2 * beta2
+    l3 = -((1.0 - M) + s) * inv_tcTI
+    l4 = -((1.0 - M) + 2.0 * s) * inv_tcTI
+    g12 = two_v_c * a_in + r_in
+    return V, inv_V, alpha, M, beta2, beta, i, t, A1, b1, A2, b2, a_in, r_in, wf, l1, l2, l3, l4, g12, inv_c
+
+
+@numba.njit(cache=True, _nrt=False)
+def section_state_coefficients(U_T, U_P, pitch_rate, chord, a_sound, bl_table, tc_factor, fade_speed, blend_hi,
+                               lam, g):
+    """Write lam (4,), g (4,) with xdot_i = lam_i x_i + g_i (the state equation section_loads integrates,
+    fade included).  Both are 0 when V <= V_EPS.  Used by the driver's exact exponential update."""
+    if not (U_T * U_T + U_P * U_P > V_EPS * V_EPS):
+        for k in range(4):
+            lam[k] = 0.0
+            g[k] = 0.0
+        return
+    (V, inv_V, alpha, M, beta2, beta, i, t, A1, b1, A2, b2, a_in, r_in, wf, l1, l2, l3, l4, g12,
+     inv_c) = _state_equation(U_T, U_P, pitch_rate, chord, a_sound, bl_table, tc_factor, fade_speed, blend_hi)
+    lam[0] = wf * l1
+    lam[1] = wf * l2
+    lam[2] = wf * l3
+    lam[3] = wf * l4
+    g[0] = wf * g12
+    g[1] = wf * g12
+    g[2] = wf * a_in
+    g[3] = wf * r_in
+
+
+@numba.njit(cache=True, _nrt=False)
+def effective_angle(U_T, U_P, pitch_rate, chord, a_sound, x, bl_table, blend_hi):
+    """alpha_E = A0 (a_in + r_in c/(2V)) + beta^2 (A1 b1 xi1 + A2 b2 xi2)  (rad; 0 when V <= V_EPS)."""
+    V2 = U_T * U_T + U_P * U_P
+    if not (V2 > V_EPS * V_EPS):
+        return 0.0
+    V = math.sqrt(V2)
+    alpha = math.atan2(U_P, U_T)
+    M = V / a_sound
+    if M > M_MAX:
+        M = M_MAX
+    i, t = bl_bracket(M, bl_table)
+    A1 = _mach_interp(bl_table, i, t, COL_A1)
+    b1 = _mach_interp(bl_table, i, t, COL_B1)
+    A2 = _mach_interp(bl_table, i, t, COL_A2)
+    b2 = _mach_interp(bl_table, i, t, COL_B2)
+    a_in, r_in, tau = attached_range_input(alpha, pitch_rate, blend_hi)
+    return (1.0 - A1 - A2) * (a_in + r_in * chord / (2.0 * V)) + (1.0 - M * M) * (A1 * b1 * x[0] + A2 * b2 * x[1])
+
+
+@numba.njit(cache=True, _nrt=False)
+def section_loads(U_T, U_P, pitch_rate, chord, rho, a_sound, x, xdot, bl_table, tab_alpha, tab_mach, tab_cl,
+                  tab_cd, tab_cm, tc_factor, fade_speed, blend_lo, blend_hi):
+    """Unsteady section loads (module docstring).  Writes xdot (4,); returns
+    (F_N [N/m], F_C [N/m], M [N m/m], alpha [rad], V [m/s], C_N, C_C, C_M)."""
+    if not (U_T * U_T + U_P * U_P > V_EPS * V_EPS):
+        if U_T * U_T + U_P * U_P <= V_EPS * V_EPS:  # still air (not NaN): zeros, states held
+            for k in range(4):
+                xdot[k] = 0.0
+            return 0.0, 0.0, 0.0, 0.0, math.sqrt(U_T * U_T + U_P * U_P), 0.0, 0.0, 0.0
+    (V, inv_V, alpha, M, beta2, beta, i, t, A1, b1, A2, b2, a_in, r_in, wf, l1, l2, l3, l4, g12,
+     inv_c) = _state_equation(U_T, U_P, pitch_rate, chord, a_sound, bl_table, tc_factor, fade_speed, blend_hi)
+    d3 = l3 * x[2] + a_in
+    d4 = l4 * x[3] + r_in
+    xdot[0] = wf * (l1 * x[0] + g12)
+    xdot[1] = wf * (l2 * x[1] + g12)
+    xdot[2] = wf * d3
+    xdot[3] = wf * d4
+
+    ca = U_T * inv_V
+    sa = U_P * inv_V
+    qc = 0.5 * rho * V * V * chord
+
+    # blend weight toward the static table
+    a_abs = abs(alpha)
+    if a_abs <= blend_lo:
+        w = 0.0
+    elif blend_hi > blend_lo:
+        w = smoothstep((a_abs - blend_lo) / (blend_hi - blend_lo))
+    else:
+        w = 1.0
+
+    FN = 0.0
+    FC = 0.0
+    MM = 0.0
+    if w < 1.0:
+        cna = _mach_interp(bl_table, i, t, COL_CNA0) / beta
+        alpha1 = _mach_interp(bl_table, i, t, COL_ALPHA1)
+        S1 = _mach_interp(bl_table, i, t, COL_S1)
+        S2 = _mach_interp(bl_table, i, t, COL_S2)
+        K0 = _mach_interp(bl_table, i, t, COL_K0)
+        K1 = _mach_interp(bl_table, i, t, COL_K1)
+        K2 = _mach_interp(bl_table, i, t, COL_K2)
+        eta = _mach_interp(bl_table, i, t, COL_ETA)
+        cd0 = _mach_interp(bl_table, i, t, COL_CD0)
+        cm0 = _mach_interp(bl_table, i, t, COL_CM0)
+        alpha_E = ((1.0 - A1 - A2) * (a_in + 0.5 * r_in * chord * inv_V)
+                   + beta2 * (A1 * b1 * x[0] + A2 * b2 * x[1]))
+        f = kirchhoff_separation_point(abs(alpha_E), alpha1, S1, S2)
+        sf = math.sqrt(f)
+        kf = 0.25 * (1.0 + sf) * (1.0 + sf)
+        CNf = cna * kf * alpha_E
+        CCf = eta * cna * alpha_E * alpha_E * sf
+        CMf = (K0 + K1 * (1.0 - f) + K2 * math.sin(math.pi * f * f)) * CNf + cm0
+        FNa = 2.0 * rho * a_sound * V * chord * d3
+        FNq = 0.5 * rho * a_sound * chord * chord * d4
+        FN = qc * (CNf + cd0 * sa) + FNa + FNq
+        FC = qc * (CCf - cd0 * ca)
+        MM = (qc * chord * CMf - 0.25 * chord * FNa - (7.0 / 12.0) * chord * FNq
+              - rho * V * chord * chord * chord * cna * r_in * (1.0 / 32.0))
+    if w > 0.0:
+        cl, cd, cm = table_lookup(alpha, M, tab_alpha, tab_mach, tab_cl, tab_cd, tab_cm)
+        FNt = qc * (cl * ca + cd * sa)
+        FCt = qc * (cl * sa - cd * ca)
+        Mt = qc * chord * cm
+        FN = (1.0 - w) * FN + w * FNt
+        FC = (1.0 - w) * FC + w * FCt
+        MM = (1.0 - w) * MM + w * Mt
+    FN *= wf
+    FC *= wf
+    MM *= wf
+    inv_qc = 1.0 / qc
+    return FN, FC, MM, alpha, V, FN * inv_qc, FC * inv_qc, MM * inv_qc * inv_c
