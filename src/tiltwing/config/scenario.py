@@ -25,7 +25,7 @@ SchedulePoint = Annotated[tuple[Float, Float], BeforeValidator(length_check(2, "
 class Solver(ConfigModel):
     """Time integration and recording."""
 
-    step_s: Float = F(0.0005, "integrator step; 0.5 ms is 314 steps a revolution at 40 rad/s", "s", gt=0,
+    step_s: Float = F(0.001, "integrator step (RK4); 1 ms is 157 steps a revolution at 40 rad/s", "s", gt=0,
                       le=MAX_STEP_S, why="MAX_STEP_S: the impulsive aerodynamic states have a ~1 ms time "
                       "constant")
     output_step_s: Float = F(0.01, "recording interval; an integer multiple of step_s", "s", gt=0,

@@ -156,13 +156,18 @@ def forward_kinematics(tree, q, qdot, d):
         d.v_c[i, 0] = d.v_o[i, 0] + c0
         d.v_c[i, 1] = d.v_o[i, 1] + c1
         d.v_c[i, 2] = d.v_o[i, 2] + c2
+        # J_i = R Jbody R^T, as (R Jbody) R^T: 54 multiplications instead of 81
         for a in range(3):
-            for b in range(3):
-                s = 0.0
-                for k in range(3):
-                    for m in range(3):
-                        s += d.R[i, a, k] * tree.inertia[i, k, m] * d.R[i, b, m]
-                d.Jw[i, a, b] = s
+            t0 = d.R[i, a, 0] * tree.inertia[i, 0, 0] + d.R[i, a, 1] * tree.inertia[i, 1, 0] \
+                + d.R[i, a, 2] * tree.inertia[i, 2, 0]
+            t1 = d.R[i, a, 0] * tree.inertia[i, 0, 1] + d.R[i, a, 1] * tree.inertia[i, 1, 1] \
+                + d.R[i, a, 2] * tree.inertia[i, 2, 1]
+            t2 = d.R[i, a, 0] * tree.inertia[i, 0, 2] + d.R[i, a, 1] * tree.inertia[i, 1, 2] \
+                + d.R[i, a, 2] * tree.inertia[i, 2, 2]
+            for b in range(a, 3):
+                v = t0 * d.R[i, b, 0] + t1 * d.R[i, b, 1] + t2 * d.R[i, b, 2]
+                d.Jw[i, a, b] = v
+                d.Jw[i, b, a] = v
 
 
 @njit(cache=True)
