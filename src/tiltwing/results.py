@@ -131,3 +131,36 @@ def output_table_markdown(ds: xr.Dataset) -> str:
     for name, v in ds.data_vars.items():
         lines.append(f"| {name} | {', '.join(v.dims)} | {v.attrs.get('units', '')} | {v.attrs.get('long_name', '')} |")
     return "\n".join(lines)
+
+
+OUTPUTS_HEADER = """# Outputs
+
+`tiltwing fly` writes `results.nc` (netCDF-4, h5netcdf engine; optionally `results.csv`) into its output
+folder, with the figures beside it. `tiltwing.simulate(...)` returns the same xarray Dataset.
+
+Dimensions: `time` (s, at the scenario's output step), `blade` (blade k sits at azimuth psi + 2 pi k / n_b),
+`section` (radius of each Gauss point, m). Global attributes: `status`, `complete`, `wall_time_s`, `step_s`,
+`total_mass_kg`, `cruise_speed_kt`, the tiltwing version, and the full aircraft and scenario as TOML
+(`aircraft_toml`, `scenario_toml`), so a results file says what was flown.
+
+Sign conventions: inertial X forward, Z up; the multipliers (shaft torque, tilt torque, pitch-link moments) are
+the generalized forces the actuators apply on their coordinates, positive pushing the coordinate positive
+(docs/multibody.md). Angles in degrees where the name does not say otherwise; SI elsewhere.
+
+This table is generated: `.venv/bin/python -m tiltwing.results docs/outputs.md`.
+
+"""
+
+
+def write_outputs_doc(path) -> None:
+    from .config import load_aircraft, scenario_from_dict
+    from .simulate import simulate
+
+    ds = simulate(load_aircraft(), scenario_from_dict({"solver": {"end_time_s": 0.02}}))
+    Path(path).write_text(OUTPUTS_HEADER + output_table_markdown(ds) + "\n")
+
+
+if __name__ == "__main__":
+    import sys
+
+    write_outputs_doc(sys.argv[1] if len(sys.argv) > 1 else "docs/outputs.md")
