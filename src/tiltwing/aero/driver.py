@@ -142,6 +142,11 @@ def harmonic_pitch(mean, amplitude, k, mach, chord, cycles=6, points_per_cycle=4
 def _options(options):
     opts = dict(tc_factor=DEFAULT_TIME_CONSTANT_FACTOR, fade_speed=DEFAULT_FADE_SPEED, blend_lo=DEFAULT_BLEND_LO,
                 blend_hi=DEFAULT_BLEND_HI, bl_table=None, table=None, x0=None)
+    if "time_constant_factor" in options:  # the long name of tc_factor
+        if "tc_factor" in options:
+            raise TypeError("give tc_factor or time_constant_factor, not both")
+        options = dict(options)
+        options["tc_factor"] = options.pop("time_constant_factor")
     unknown = set(options) - set(opts)
     if unknown:
         raise TypeError(f"unknown option(s) {sorted(unknown)}; known: {sorted(opts)}")
@@ -186,7 +191,8 @@ def run_section_uv(t, U_T, U_P, chord, a_sound=340.3, rho=1.225, pitch_rate=0.0,
 def run_section(t, alpha, V, chord, a_sound=340.3, rho=1.225, pitch_rate=None, **options) -> SectionHistory:
     """Section response to a prescribed alpha(t) (rad) and speed V(t) (m/s, array or scalar).
 
-    pitch_rate: rad/s (array or scalar); default d(alpha)/dt (pitching airfoil).  Options: tc_factor (0.75),
+    pitch_rate: rad/s (array or scalar); default d(alpha)/dt (pitching airfoil).  Options: tc_factor (0.75; also
+    accepted as time_constant_factor),
     fade_speed (1 m/s), blend_lo / blend_hi (22 / 32 deg, in rad), bl_table (bl_constants.bl_table), table
     (AirfoilTable, default naca0012()), x0 (initial states, default 0).
     """

@@ -39,10 +39,16 @@ F_C (N/m, along +c, toward the leading edge), M (N m/m, about +e1, nose-up).
     profile drag C_D0 along the relative wind (C_D = C_N sin a - C_C cos a + C_D0 of physics.md 3.4):
     F_N^bl = q_c (C_N^f + C_D0 sin a) + F_N^Ia + F_N^Iq,     q_c = (1/2) rho V^2 c
     F_C^bl = q_c (C_C^f - C_D0 cos a)
-    M^bl   = q_c c C_M^f - (c/4) F_N^Ia - (7/12) c F_N^Iq - rho V c^3 C_Na r_in / 32
-   The last three are the piston-theory impulsive moments (normal-force impulse at mid chord; pitch-rate ratio
-   7/12, Leishman & Nguyen 1990) with the normal-force time constants, and the quasi-steady circulatory pitch
-   damping -C_Na q/16 (Leishman & Beddoes 1989) without its lag state -- the paper keeps 4 states only.
+    M^bl   = q_c c C_M^f - q_c c (A3 b3 + A4 b4) K_aM (c/V) x3'/T_a - (7/12) c F_N^Iq - rho V c^3 C_Na r_in / 32
+   The last three terms are the pitching moments the 4 states can carry:
+   * impulsive, angle of attack: Leishman & Beddoes (1989) use C_M^I = -(1/M) [A3 e^{-t/(b3 K_aM T_I)} + A4
+     e^{-t/(b4 K_aM T_I)}] dalpha, A3 = 1.5, A4 = -0.5, b3 = 0.25, b4 = 0.1, K_aM = 1/(1 - M), i.e. two more states.
+     We keep its quasi-steady (ramp) value -(A3 b3 + A4 b4) K_aM q_alpha = -0.325 K_aM alpha_dot c / V, with
+     alpha_dot = x3'/T_a from the existing state.  The pitch damping -(0.325 + C_Na/16) q = -0.72 q at low Mach
+     is then within 8 % of Theodorsen's -pi/4 q about c/4; the initial moment after a step is about half of the
+     piston value -dalpha/M (it lasts ~1 ms; the normal force keeps the exact 4 dalpha/M).
+   * impulsive, pitch rate: piston theory C_M^I_q = -(7/12) C_N^I_q (Leishman & Nguyen 1990) with the x4 state.
+   * circulatory pitch damping -C_Na q/16 (Leishman & Beddoes 1989), quasi-steady (no lag state).
 
 5. Blend to the full-range static table (physics.md 3.5) [ours]
     w = s((|alpha| - blend_lo)/(blend_hi - blend_lo)),  s(t) = 3t^2 - 2t^3 on [0, 1] (C1), defaults 22 / 32 deg
@@ -50,11 +56,14 @@ F_C (N/m, along +c, toward the leading edge), M (N m/m, about +e1, nose-up).
     F = (1 - w) F^bl + w q_c C^t   (for F_N, F_C; M likewise with q_c c)
 
 6. Low speed (physics.md 3.6) [ours]
-    w_f = s(V / fade_speed) (1 when fade_speed <= 0); the loads are multiplied by w_f and so are the state
-    derivatives (xdot = w_f x'(model)): below fade_speed the loads fade C1-smoothly to zero and the states
-    freeze, exactly at V = 0.  All loads are formed in force units, so every term is bounded as V -> 0 (the
-    circulatory ones vanish like V^2, the impulsive like V or stay finite and are faded).
-    V <= 1e-9 m/s: every output is 0 (alpha = 0) and xdot = 0; never NaN.
+    w_f = s(V / fade_speed), w_h = s(V / (1e-3 fade_speed)) (both 1 when fade_speed <= 0).  The loads are
+    multiplied by w_f; the circulatory state derivatives by w_f (xi_j' = w_f xi_j'(model)), the impulsive ones by
+    w_h.  So below fade_speed the loads fade C1-smoothly to zero and the slow circulatory states slow down with
+    them; the fast impulsive states (time constant ~ c/a, independent of V) keep tracking the input down to
+    1 mm/s, so that their derivative -- which sets the impulsive load -- does not linger; all states freeze at
+    V = 0.  Every load is formed in force units and bounded as V -> 0 (circulatory ~ V^2, impulsive ~ V or
+    finite, all faded).
+    V <= 1e-9 m/s: every output is 0 (alpha = 0) and xdot = 0; never NaN (a NaN input gives NaN outputs).
    Coefficients returned: C = F / q_c (0 when V <= 1e-9), i.e. those of the faded, blended loads.
 
 Units: SI (m, s, rad, N, kg/m^3).
@@ -83,10 +92,16 @@ M_MAX = 0.95
 V_EPS = 1e-9
 """m/s: at or below this speed the kernel returns zeros and holds the states."""
 DEFAULT_FADE_SPEED = 1.0
+HOLD_FRACTION = 1e-3
+"""The impulsive states are held below HOLD_FRACTION * fade_speed (1 mm/s by default), the circulatory ones fade
+with the loads (module docstring, item 6)."""
 DEFAULT_BLEND_LO = math.radians(22.0)
 DEFAULT_BLEND_HI = math.radians(32.0)
 
 _HALF_PI = 0.5 * math.pi
+_AB34 = 1.5 * 0.25 - 0.5 * 0.1
+"""A3 b3 + A4 b4 = 0.325 of Leishman & Beddoes' (1989) impulsive moment function (A3 = 1.5, A4 = -0.5,
+b3 = 0.25, b4 = 0.1)."""
 
 
 @numba.njit(cache=True, _nrt=False)
@@ -142,7 +157,8 @@ def _mach_interp(bl_table, i, t, col):
 def _state_equation(U_T, U_P, pitch_rate, chord, a_sound, bl_table, tc_factor, fade_speed, blend_hi):
     """Shared first half of the kernel: kinematics, Mach constants, the linear state equation x_i' = l_i x_i + g_i.
 
-    Returns (V, inv_V, alpha, M, beta2, i, t, A1, b1, A2, b2, a_in, r_in, w_f, l1, l2, l3, l4, g12, inv_c);
+    Returns (V, inv_V, alpha, M, beta2, beta, i, t, A1, b1, A2, b2, a_in, r_in, w_f, w_h, l1, l2, l3, l4, g12,
+    inv_c);
     V > V_EPS assumed (g1 = g2 = g12, g3 = a_in, g4 = r_in).  Divisions are kept few: this runs 32 times per
     right-hand side.
     """
@@ -166,15 +182,17 @@ def _state_equation(U_T, U_P, pitch_rate, chord, a_sound, bl_table, tc_factor, f
     a_in, r_in, tau = attached_range_input(alpha, pitch_rate, blend_hi)
     if V < fade_speed:
         wf = smoothstep(V / fade_speed)
+        wh = smoothstep(V / (HOLD_FRACTION * fade_speed))
     else:
         wf = 1.0
+        wh = 1.0
     two_v_c = 2.0 * V * inv_c
     l1 = -two_v_c * b1 * beta2
     l2 = -two_v_c * b2 * beta2
     l3 = -((1.0 - M) + s) * inv_tcTI
     l4 = -((1.0 - M) + 2.0 * s) * inv_tcTI
     g12 = two_v_c * a_in + r_in
-    return V, inv_V, alpha, M, beta2, beta, i, t, A1, b1, A2, b2, a_in, r_in, wf, l1, l2, l3, l4, g12, inv_c
+    return V, inv_V, alpha, M, beta2, beta, i, t, A1, b1, A2, b2, a_in, r_in, wf, wh, l1, l2, l3, l4, g12, inv_c
 
 
 @numba.njit(cache=True, _nrt=False)
@@ -187,16 +205,16 @@ def section_state_coefficients(U_T, U_P, pitch_rate, chord, a_sound, bl_table, t
             lam[k] = 0.0
             g[k] = 0.0
         return
-    (V, inv_V, alpha, M, beta2, beta, i, t, A1, b1, A2, b2, a_in, r_in, wf, l1, l2, l3, l4, g12,
+    (V, inv_V, alpha, M, beta2, beta, i, t, A1, b1, A2, b2, a_in, r_in, wf, wh, l1, l2, l3, l4, g12,
      inv_c) = _state_equation(U_T, U_P, pitch_rate, chord, a_sound, bl_table, tc_factor, fade_speed, blend_hi)
     lam[0] = wf * l1
     lam[1] = wf * l2
-    lam[2] = wf * l3
-    lam[3] = wf * l4
+    lam[2] = wh * l3
+    lam[3] = wh * l4
     g[0] = wf * g12
     g[1] = wf * g12
-    g[2] = wf * a_in
-    g[3] = wf * r_in
+    g[2] = wh * a_in
+    g[3] = wh * r_in
 
 
 @numba.njit(cache=True, _nrt=False)
@@ -224,19 +242,24 @@ def section_loads(U_T, U_P, pitch_rate, chord, rho, a_sound, x, xdot, bl_table, 
                   tab_cd, tab_cm, tc_factor, fade_speed, blend_lo, blend_hi):
     """Unsteady section loads (module docstring).  Writes xdot (4,); returns
     (F_N [N/m], F_C [N/m], M [N m/m], alpha [rad], V [m/s], C_N, C_C, C_M)."""
-    if not (U_T * U_T + U_P * U_P > V_EPS * V_EPS):
-        if U_T * U_T + U_P * U_P <= V_EPS * V_EPS:  # still air (not NaN): zeros, states held
+    V2 = U_T * U_T + U_P * U_P
+    if not (V2 > V_EPS * V_EPS):
+        if V2 <= V_EPS * V_EPS:  # still air: zeros, states held
             for k in range(4):
                 xdot[k] = 0.0
-            return 0.0, 0.0, 0.0, 0.0, math.sqrt(U_T * U_T + U_P * U_P), 0.0, 0.0, 0.0
-    (V, inv_V, alpha, M, beta2, beta, i, t, A1, b1, A2, b2, a_in, r_in, wf, l1, l2, l3, l4, g12,
+            return 0.0, 0.0, 0.0, 0.0, math.sqrt(V2), 0.0, 0.0, 0.0
+        nan = math.nan  # NaN in, NaN out (never hidden by the comparisons below)
+        for k in range(4):
+            xdot[k] = nan
+        return nan, nan, nan, nan, nan, nan, nan, nan
+    (V, inv_V, alpha, M, beta2, beta, i, t, A1, b1, A2, b2, a_in, r_in, wf, wh, l1, l2, l3, l4, g12,
      inv_c) = _state_equation(U_T, U_P, pitch_rate, chord, a_sound, bl_table, tc_factor, fade_speed, blend_hi)
     d3 = l3 * x[2] + a_in
     d4 = l4 * x[3] + r_in
     xdot[0] = wf * (l1 * x[0] + g12)
     xdot[1] = wf * (l2 * x[1] + g12)
-    xdot[2] = wf * d3
-    xdot[3] = wf * d4
+    xdot[2] = wh * d3
+    xdot[3] = wh * d4
 
     ca = U_T * inv_V
     sa = U_P * inv_V
@@ -277,8 +300,12 @@ def section_loads(U_T, U_P, pitch_rate, chord, rho, a_sound, x, xdot, bl_table, 
         FNq = 0.5 * rho * a_sound * chord * chord * d4
         FN = qc * (CNf + cd0 * sa) + FNa + FNq
         FC = qc * (CCf - cd0 * ca)
-        MM = (qc * chord * CMf - 0.25 * chord * FNa - (7.0 / 12.0) * chord * FNq
-              - rho * V * chord * chord * chord * cna * r_in * (1.0 / 32.0))
+        # impulsive alpha moment: quasi-steady value of Leishman & Beddoes' moment indicial function,
+        # -(A3 b3 + A4 b4) K_aM (c/V) alpha_dot, with alpha_dot -> x3'/T_a (module docstring, item 4)
+        KaM = 1.0 / (1.0 - M)
+        c3 = chord * chord * chord
+        MM = (qc * chord * CMf - 0.5 * _AB34 * rho * V * c3 * KaM * (-l3) * d3 - (7.0 / 12.0) * chord * FNq
+              - rho * V * c3 * cna * r_in * (1.0 / 32.0))
     if w > 0.0:
         cl, cd, cm = table_lookup(alpha, M, tab_alpha, tab_mach, tab_cl, tab_cd, tab_cm)
         FNt = qc * (cl * ca + cd * sa)

@@ -10,8 +10,8 @@ Look-up kernel (``table_lookup``)
 ---------------------------------
     alpha_w = alpha wrapped to [alpha_0, alpha_0 + 2 pi)           (alpha_0 = first grid angle, about -pi)
     c(alpha, M) = linear in alpha between the bracketing grid angles (periodic: the interval from the last
-                  grid angle to alpha_0 + 2 pi uses the first column), linear in Mach between bracketing
-                  rows, Mach clamped to [mach_0, mach_last] (constant extrapolation).
+                  grid angle to alpha_0 + 2 pi uses the first column, and alpha = +pi reads the -pi column),
+                  linear in Mach between bracketing rows, Mach clamped to [mach_0, mach_last].
 
 Moment model for the packaged NACA 0012 table (``flat_plate_cm``) [ours]
 -----------------------------------------------------------------------
@@ -53,6 +53,7 @@ from __future__ import annotations
 
 import math
 import os
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -399,11 +400,11 @@ def _read_c81_block(cur: _Lines, nmach: int, nalpha: int, label: str):
 
 
 def _resample(mach_src, alpha_src, vals, mach_dst, alpha_dst):
+    """Linear in alpha (inside the grid, no wrap), then linear in Mach clamped at the ends."""
+    va = np.array([np.interp(alpha_dst, alpha_src, row) for row in vals])  # (n_mach_src, n_alpha_dst)
     out = np.empty((mach_dst.size, alpha_dst.size))
-    dummy = np.zeros_like(vals)
-    for i, m in enumerate(mach_dst):
-        for j, a in enumerate(alpha_dst):
-            out[i, j] = table_lookup(a, m, alpha_src, mach_src, vals, dummy, dummy)[0]
+    for j in range(alpha_dst.size):
+        out[:, j] = np.interp(mach_dst, mach_src, va[:, j])
     return out
 
 
@@ -425,16 +426,12 @@ def load_c81(path, name: str | None = None) -> AirfoilTable:
         except ValueError:
             counts = None
     if counts is None:
-        toks = head.split()
-        try:
-            counts = [int(t) for t in toks[-6:]]
-            if len(counts) != 6:
-                raise ValueError
-            title = head[: head.rfind(toks[-6])].strip() if len(toks) > 6 else ""
-            title = title if title else head[:30].strip()
-        except ValueError:
+        mt = re.match(r"^(.*?)\s*" + r"\s+".join([r"(\d+)"] * 6) + r"\s*$", head)
+        if mt is None:
             raise TableError(f"{path}: line {lineno}: columns 31-42 (counts): expected 6 integers "
-                             f"NML NAL NMD NAD NMM NAM after the 30-character title, got {head[30:]!r}") from None
+                             f"NML NAL NMD NAD NMM NAM after the 30-character title, got {head[30:]!r}")
+        title = mt.group(1).strip()
+        counts = [int(mt.group(k)) for k in range(2, 8)]
     for k, (c, nm_) in enumerate(zip(counts, ("NML", "NAL", "NMD", "NAD", "NMM", "NAM"))):
         if c < (1 if k % 2 == 0 else 2):
             raise TableError(f"{path}: line {lineno}: column {31 + 2 * k}-{32 + 2 * k} ({nm_}): count {c} too "
