@@ -11,6 +11,11 @@ Importing the package compiles nothing; the Numba kernels compile (or load from 
 first use.
 """
 
+from ._cache import configure as _configure_cache
+
+_configure_cache()  # before anything imports numba: a cache keyed by the sources (see _cache.py)
+del _configure_cache
+
 __version__ = "0.1.0"
 
 __all__ = ["simulate", "load_aircraft", "load_scenario", "aircraft_from_dict", "scenario_from_dict",
