@@ -82,7 +82,7 @@ DIAG_NAMES = [
     "thrust", "thrust_cmd", "thrust_raw", "CT", "CT_cmd", "v0", "mu", "V_ax", "V_ip",
     "wing_lift", "wing_drag", "wing_alpha", "wing_Fx", "wing_Fz", "fus_Fx", "fus_Fz", "gear_Fx", "gear_Fz",
     "tilt_torque", "shaft_torque", "rotor_power", "speed_weight", "coll_limit", "theta0_ddot", "yc", "yc_dot",
-    "rotor_Fx", "rotor_Fz", "rotor_H", "delta_sched", "psi_sched", "omega_sched", "phase",
+    "rotor_Fx", "rotor_Fz", "rotor_H", "delta_sched", "psi_sched", "omega_sched", "phase", "wing_V",
 ]
 D = {name: i for i, name in enumerate(DIAG_NAMES)}
 N_DIAG = len(DIAG_NAMES)
@@ -220,7 +220,7 @@ def rhs(p, w, t, y):
     V_ip = math.sqrt(ip0 * ip0 + ip1 * ip1 + ip2 * ip2)
 
     # 4. wing at its aerodynamic centre, fuselage at its centre of mass
-    wl = wd = walpha = 0.0
+    wl = wd = walpha = Vw = 0.0
     wFx = wFz = fFx = fFz = 0.0
     if not p.vacuum:
         Rw = d.R[2]
@@ -375,5 +375,6 @@ def rhs(p, w, t, y):
     g[30] = psi_s
     g[31] = omega_s
     g[32] = phase
+    g[33] = Vw
     for k in range(nb):
         g[N_DIAG + k] = w.lam[5 + 3 * k]

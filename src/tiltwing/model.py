@@ -24,6 +24,7 @@ from .multibody.tiltwing_tree import TiltwingMassGeometry, build_tiltwing_tree, 
 PACKAGED_TABLES = {"naca0012": "5e6", "naca0012_re5e6": "5e6", "naca0012_re2e6": "2e6"}
 CLIMB_TRANSITION_S = 0.25  # s: start and end acceleration transitions of the climb's double-S profile
 CLIMB_REVERSAL_S = 0.6  # s: half the duration of its mid-climb reversal from +A to -A
+LAW_BLEND_DEG = 4.0  # deg of tilt over which the thrust law passes from altitude hold to speed hold
 HOLD_OMEGA = 30.0
 T_MIN_OVER_WEIGHT = 1.5  # the thrust command may go down to -1.5 weight (braking the climb)
 GEAR_FADE_M = 0.005  # m: brake fade-out over the last 5 mm of gear extension
@@ -127,7 +128,8 @@ def build_model(ac: Aircraft, sc: Scenario) -> tuple[Params, ModelInfo]:
         tilt_blend=sc.conversion.ramp_blend_s,
         t_knee=sc.conversion.knee_s if sc.conversion.knee_s is not None else -1.0,
         delta_knee=sc.conversion.knee_tilt_rad, delta_hold=sc.conversion.altitude_hold_until_deg * DEG,
-        delta_speed=sc.conversion.tilt_deg * DEG, t_cruise0=sc.cruise.start_s, U_target=sc.cruise.speed_m_s,
+        delta_speed=min(sc.conversion.altitude_hold_until_deg + LAW_BLEND_DEG, sc.conversion.tilt_deg) * DEG,
+        t_cruise0=sc.cruise.start_s, U_target=sc.cruise.speed_m_s,
         a_max=sc.cruise.max_acceleration_m_s2, u_filter_omega=2.0, u_filter_zeta=1.0,
         rig=RIG_WHIRL if rig.mode == "whirl_tower" else RIG_FREE, coll_mode=coll_mode, theta_fixed=theta_fixed,
         coll_table=sched, tau=ctl.tau_s, K=ctl.gain, theta_min=ctl.collective_min_deg * DEG,

@@ -101,7 +101,10 @@ def figure_dashboard(ds, path: Path):
     ]
     for ax, series, ylabel in panels:
         for name, label in series:
-            ax.plot(t, ds[name].values, lw=0.8, label=label)
+            v = ds[name].values.astype(float)
+            if name == "wing_alpha" and "wing_airspeed" in ds:
+                v = np.where(ds.wing_airspeed.values > 1.0, v, np.nan)  # undefined in still air
+            ax.plot(t, v, lw=0.8, label=label)
         ax.set_ylabel(ylabel)
         ax.grid(True, alpha=0.3)
         if len(series) > 1:
