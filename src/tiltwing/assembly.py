@@ -165,7 +165,10 @@ def rhs(p, w, t, y):
     xadot = w.ydot[2 * nq:2 * nq + na].reshape((nb, npts, 4))
 
     # 1. schedules
-    delta_s, delta_s_d, delta_s_dd = tilt_schedule(p, t)
+    if p.rig == RIG_WHIRL:
+        delta_s, delta_s_d, delta_s_dd = 0.0, 0.0, 0.0
+    else:
+        delta_s, delta_s_d, delta_s_dd = tilt_schedule(p, t)
     psi_s, omega_s, omega_s_d = azimuth_schedule(p, t)
     yc, yc_d, yc_dd = altitude_command_double_s(t, p.t_climb0, p.t_climb1, p.h_climb, p.climb_r, p.climb_rm)
 
@@ -319,9 +322,10 @@ def rhs(p, w, t, y):
     for k in range(nb):
         w.driven[5 + 3 * k] = 1
         w.gamma[5 + 3 * k] = th_dd
-    if p.rig == RIG_WHIRL:
+    if p.rig == RIG_WHIRL:  # fuselage and wing clamped
         w.driven[0] = 1
         w.driven[1] = 1
+        w.gamma[2] = 0.0
     mb.driven_solve(d, w.driven, w.gamma, w.qddot, w.lam)
 
     # speed command: slaved to the flight speed and acceleration until the speed law takes over at

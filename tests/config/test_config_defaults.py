@@ -78,7 +78,7 @@ def test_reference_numbers():
     assert 5.0 < a.stop_frequency_rad_s / 40.0 < 10.0
     assert a.stop_frequency_rad_s * 1e-3 < 0.5  # not the step-setting mode at a 1 ms step
     s = Scenario()
-    assert thrust_limit_N(a, s) / a.weight_N == pytest.approx(3.8, abs=0.05)  # C_T/sigma = 0.17
+    assert thrust_limit_N(a, s) / a.weight_N == pytest.approx(3.6, abs=0.05)  # C_T/sigma = 0.16
     assert effective_wind_m_s(a, s) == (0.0, 0.0, 0.0)
 
 

@@ -162,7 +162,7 @@ def dump_toml(model: BaseModel) -> str:
 
 # ---------------------------------------------------------------------------------------------------------
 def thrust_limit_N(aircraft: Aircraft, scenario: Scenario) -> float:
-    """The thrust command limit: controller.thrust_max_N, or C_T/sigma = 0.15 at the spin-up rotor speed."""
+    """The thrust command limit: controller.thrust_max_N, or C_T/sigma = DEFAULT_CT_OVER_SIGMA_MAX (0.16) at the spin-up rotor speed."""
     if scenario.controller.thrust_max_N is not None:
         return scenario.controller.thrust_max_N
     return aircraft.thrust_at_N(DEFAULT_CT_OVER_SIGMA_MAX, scenario.spin_up.rotor_speed_rad_s)

@@ -13,7 +13,7 @@ from ._common import DEG, FT, G0, KT, Bool, ConfigModel, F, Float, Vec3, ascendi
 MAX_STEP_S = 2.0e-3
 
 #: blade loading C_T/sigma of the default thrust limit (reference-aircraft.md: about 2.4 x the weight)
-DEFAULT_CT_OVER_SIGMA_MAX = 0.17
+DEFAULT_CT_OVER_SIGMA_MAX = 0.16
 
 #: relative tolerance of "output step is an integer multiple of the integrator step"
 _MULTIPLE_RTOL = 1e-6
@@ -148,7 +148,7 @@ class Cruise(ConfigModel):
                      check="> start_s, >= solver.end_time_s")
     speed_kt: Float = F(200.0, "cruise speed (the paper's 200 knots)", "kt", gt=0,
                         check="helical tip Mach < MAX_TIP_MACH = 0.95")
-    max_acceleration_g: Float = F(0.8, "rate limit of the speed command (a step spikes thrust to ~2.4 W)", "g",
+    max_acceleration_g: Float = F(0.8, "rate limit of the speed command (a step in the command would spike the thrust)", "g",
                                   gt=0)
 
     speed_m_s = si("speed_kt", KT, "m/s")
@@ -173,7 +173,7 @@ class Controller(ConfigModel):
     altitude_omega_rad_s: Float = F(3.5, "natural frequency of the altitude loop (K_p = w^2)", "rad/s", gt=0)
     altitude_damping: Float = F(1.0, "damping ratio of the altitude loop (K_v = 2 zeta w)", "-", gt=0)
     speed_gain_per_s: Float = F(1.0, "speed-loop gain K_u", "1/s", gt=0)
-    thrust_max_N: Optional[Float] = F(None, "thrust command limit (optional; default C_T/sigma = 0.15 at the "
+    thrust_max_N: Optional[Float] = F(None, "thrust command limit (optional; default C_T/sigma = 0.16 at the "
                                       "spin-up rotor speed, see tiltwing.config.thrust_limit_N)", "N", gt=0,
                                       check="> weight (free flight)")
 

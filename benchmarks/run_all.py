@@ -1,0 +1,25 @@
+"""All benchmarks, one after the other (``make bench``); the numbers go into docs/performance.md.
+
+    .venv/bin/python benchmarks/run_all.py
+"""
+
+import runpy
+import sys
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+SCRIPTS = [
+    ("Multibody kernel against Pinocchio", "bench_multibody.py", []),
+    ("Joint against absolute coordinates", "bench_absolute.py", []),
+    ("Aerodynamics kernel", "bench_aero.py", []),
+    ("Right-hand side split", "bench_rhs.py", []),
+    ("Scaling with blades and Gauss points", "bench_scaling.py", ["--plot", "docs/figures/perf_scaling.png"]),
+    ("The paper's flight: warm, cold, memory", "bench_flight.py", ["--runs", "3"]),
+]
+
+if __name__ == "__main__":
+    sys.path.insert(0, str(HERE.parent / "tests" / "multibody"))
+    for title, script, argv in SCRIPTS:
+        print(f"\n## {title}  ({script})\n", flush=True)
+        sys.argv = [script] + argv
+        runpy.run_path(str(HERE / script), run_name="__main__")
