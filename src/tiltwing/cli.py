@@ -1,17 +1,101 @@
 """Command line: ``tiltwing fly``, ``tiltwing plot``, ``tiltwing config``.
 
-Exit codes: 0 success, 2 bad input (message names the file, the field and the limit; no traceback),
-3 numerical failure (diagnostic printed, results up to the failure kept), 130 interrupted (Ctrl-C).
+Exit codes (docs/reliability.md):
+  0   success
+  1   internal error (a bug): short message; the traceback is in tiltwing-error.log in the output folder
+  2   bad input: the message names the file, the field, the value and the limit; no traceback
+  3   numerical failure: the diagnostic names the time, the phase and the quantity; results up to there kept
+  130 interrupted (Ctrl-C, SIGINT); 143 terminated (SIGTERM): results up to the last chunk kept
+
+Set TILTWING_DEBUG=1 to get the Python traceback of an unexpected error instead of the one-line message.
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
+import os
+import signal
 import sys
 import time
+import traceback
 from pathlib import Path
 
-EXIT_OK, EXIT_INPUT, EXIT_NUMERICAL, EXIT_INTERRUPT = 0, 2, 3, 130
+EXIT_OK, EXIT_INTERNAL, EXIT_INPUT, EXIT_NUMERICAL, EXIT_INTERRUPT = 0, 1, 2, 3, 130
+EXIT_TERMINATED = 128 + signal.SIGTERM  # 143
+ERROR_LOG = "tiltwing-error.log"
+
+
+def _debug() -> bool:
+    return os.environ.get("TILTWING_DEBUG", "") not in ("", "0")
+
+
+class Interrupted(KeyboardInterrupt):
+    """A run stopped by SIGINT (Ctrl-C) or SIGTERM; raised by SignalGuard's handler."""
+
+    def __init__(self, signum: int):
+        super().__init__(signal.Signals(signum).name)
+        self.signum = signum
+
+    @property
+    def reason(self) -> str:
+        if self.signum == signal.SIGINT:
+            return "interrupted (SIGINT)"
+        if self.signum == signal.SIGTERM:
+            return "terminated (SIGTERM)"
+        return f"stopped ({signal.Signals(self.signum).name})"
+
+    @property
+    def exit_code(self) -> int:
+        return 128 + int(self.signum)
+
+
+class SignalGuard:
+    """SIGINT and SIGTERM raise Interrupted in the main loop, except inside ``critical()`` sections (one chunk:
+    advance, checks, writing the results file), where the signal is held and raised when the section ends, so
+    the file is never left half-written. A context manager; restores the previous handlers on exit."""
+
+    SIGNALS = (signal.SIGINT, signal.SIGTERM)
+
+    def __init__(self):
+        self._depth = 0
+        self.pending: int | None = None
+        self._old: dict = {}
+
+    def _handler(self, signum, frame):
+        if self._depth > 0:
+            if self.pending is None:
+                self.pending = signum
+            return
+        raise Interrupted(signum)
+
+    def __enter__(self) -> SignalGuard:
+        try:
+            for s in self.SIGNALS:
+                self._old[s] = signal.signal(s, self._handler)
+        except ValueError:  # not the main thread: leave the handlers alone
+            self._old = {}
+        return self
+
+    def __exit__(self, *exc) -> None:
+        for s, h in self._old.items():
+            signal.signal(s, h)
+        self._old = {}
+
+    @contextlib.contextmanager
+    def critical(self, raise_pending: bool = True):
+        self._depth += 1
+        try:
+            yield
+        finally:
+            self._depth -= 1
+        if raise_pending and self._depth == 0 and self.pending is not None:
+            s, self.pending = self.pending, None
+            raise Interrupted(s)
+
+
+class InputError(Exception):
+    """Bad input: exit code 2 with this message and no traceback."""
 
 
 class Progress:
@@ -20,6 +104,7 @@ class Progress:
     def __init__(self, t_end: float, stream=sys.stderr, width: int = 30):
         self.t_end, self.stream, self.width = t_end, stream, width
         self.t0 = time.perf_counter()
+        self.drawn = False
 
     def __call__(self, sim) -> None:
         t = sim.t
@@ -30,10 +115,19 @@ class Progress:
         self.stream.write(f"\r[{bar}] t = {t:6.2f} / {self.t_end:.2f} s   {rate:6.1f} x real time   "
                           f"wall {wall:6.1f} s")
         self.stream.flush()
+        self.drawn = True
+
+    def note(self, text: str) -> None:
+        """A message on its own line (the bar is redrawn below it at the next chunk)."""
+        self.stream.write(("\n" if self.drawn else "") + text + "\n")
+        self.stream.flush()
+        self.drawn = False
 
     def close(self) -> None:
-        self.stream.write("\n")
-        self.stream.flush()
+        if self.drawn:
+            self.stream.write("\n")
+            self.stream.flush()
+        self.drawn = False
 
 
 def _fail_input(msg: str) -> int:
@@ -41,43 +135,229 @@ def _fail_input(msg: str) -> int:
     return EXIT_INPUT
 
 
-def cmd_fly(args) -> int:
-    from .config import ConfigError, load_aircraft, load_scenario
-    from .plots import write_figures
-    from .results import build_dataset, write_csv, write_netcdf
-    from .simulate import STATUS_OK, run_attributes, run_records
+def _one_line(e: BaseException) -> str:
+    text = " ".join(str(e).split())
+    return f"{type(e).__name__}: {text}" if text else type(e).__name__
+
+
+def _printable(text: str) -> str:
+    return text if text.isprintable() else repr(text)
+
+
+def load_inputs(aircraft_path, scenario_path):
+    """Read and check both files and their combination, and the airfoil tables they name.
+
+    Returns (aircraft, scenario); raises InputError with the whole report (every problem of both files,
+    then the cross-file checks). Any unexpected exception while reading the input becomes an InputError
+    with a one-line message (TILTWING_DEBUG=1 lets it through).
+    """
+    from .aero.tables import TableError
+    from .config import ConfigError, check_compatible, load_aircraft, load_scenario
+    from .config.loading import AIRCRAFT_FILE, SCENARIO_FILE
+
+    a_src = _printable(str(aircraft_path)) if aircraft_path else f"<packaged {AIRCRAFT_FILE}>"
+    s_src = _printable(str(scenario_path)) if scenario_path else f"<packaged {SCENARIO_FILE}>"
+    stage = "reading the input files"
+    try:
+        errors = []
+        aircraft = scenario = None
+        try:
+            aircraft = load_aircraft(aircraft_path)
+        except ConfigError as e:
+            errors.append(str(e))
+        try:
+            scenario = load_scenario(scenario_path)
+        except ConfigError as e:
+            errors.append(str(e))
+        if errors:
+            raise InputError("\n".join(errors))
+        stage = "checking the aircraft and scenario together"
+        try:
+            check_compatible(aircraft, scenario, aircraft_source=a_src, scenario_source=s_src)
+        except ConfigError as e:
+            raise InputError(str(e)) from None
+        stage = "checking the run size"
+        from .health import preflight
+
+        try:
+            preflight(aircraft, scenario, scenario_source=s_src)
+        except ConfigError as e:
+            raise InputError(str(e)) from None
+        stage = "reading the airfoil tables"
+        from .model import load_airfoil
+
+        for where, part in (("rotor.airfoil", aircraft.rotor), ("wing.airfoil", aircraft.wing)):
+            try:
+                load_airfoil(part.airfoil, part.airfoil_path)
+            except TableError as e:
+                raise InputError(f"{a_src}: {where} = {part.airfoil!r}: bad airfoil table: {e}") from None
+        return aircraft, scenario
+    except (InputError, KeyboardInterrupt):
+        raise
+    except Exception as e:
+        if _debug():
+            raise
+        raise InputError(f"unexpected error while {stage} ({a_src}, {s_src}): {_one_line(e)} "
+                         "[set TILTWING_DEBUG=1 for the traceback]") from None
+
+
+def _write_error_log(out: Path, exc: BaseException, argv) -> Path | None:
+    from . import __version__
 
     try:
-        aircraft = load_aircraft(args.aircraft)
-        scenario = load_scenario(args.scenario)
-    except ConfigError as e:
+        out.mkdir(parents=True, exist_ok=True)
+        p = out / ERROR_LOG
+        with open(p, "a", encoding="utf-8") as f:
+            f.write(f"--- tiltwing {__version__}, {time.strftime('%Y-%m-%d %H:%M:%S')}, python {sys.version.split()[0]}\n")
+            f.write(f"command: tiltwing {' '.join(argv)}\n")
+            f.write("".join(traceback.format_exception(type(exc), exc, exc.__traceback__)))
+        return p
+    except OSError:
+        return None
+
+
+def cmd_fly(args) -> int:
+    with SignalGuard() as guard:
+        try:
+            return _fly(args, guard)
+        except Interrupted as e:
+            sys.stderr.write(f"\ntiltwing: {e.reason}\n")
+            return e.exit_code
+
+
+def _fly(args, guard: SignalGuard) -> int:
+    try:
+        aircraft, scenario = load_inputs(args.aircraft, args.scenario)
+    except InputError as e:
         return _fail_input(str(e))
     out = Path(args.out)
     nc = out / "results.nc"
     if nc.exists() and not args.overwrite:
         return _fail_input(f"{nc} exists; pass --overwrite to replace it, or choose another --out")
-    out.mkdir(parents=True, exist_ok=True)
-    progress = None if args.quiet else Progress(scenario.solver.end_time_s)
-    t0 = time.perf_counter()
     try:
-        rec = run_records(aircraft, scenario, progress=progress)
-    except ConfigError as e:
-        return _fail_input(str(e))
-    finally:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        return _fail_input(f"--out {out}: cannot create the output folder: {e.strerror or e}")
+
+    from .config import ConfigError
+    from .health import Monitor, fly
+    from .results import ResultsWriter
+    from .simulate import Simulation, run_attributes
+
+    progress = None if args.quiet else Progress(scenario.solver.end_time_s)
+
+    def on_warning(message: str):
+        text = f"tiltwing: warning: {message}"
+        progress.note(text) if progress is not None else sys.stderr.write(text + "\n")
+
+    writer = sim = monitor = None
+    argv = getattr(args, "argv", None) or sys.argv[1:]
+    try:
+        sim = Simulation(aircraft, scenario)
+        monitor = Monitor(sim.params, sim.info, scenario.solver.output_step_s, on_warning=on_warning)
+        attrs = run_attributes(aircraft, scenario, sim.records())
+        attrs.update(status="running", chunk_s=args.chunk_s)
+        with guard.critical():
+            try:
+                writer = ResultsWriter(nc, sim.info, attrs=attrs, overwrite=args.overwrite)
+            except FileExistsError:
+                return _fail_input(f"{nc} exists; pass --overwrite to replace it, or choose another --out")
+            except OSError as e:
+                return _fail_input(f"{nc}: cannot create the results file: {_one_line(e)}")
+        failure = fly(sim, chunk_s=args.chunk_s, progress=progress, monitor=monitor, sink=writer, guard=guard)
+    except Interrupted as e:
         if progress is not None:
             progress.close()
-    wall = time.perf_counter() - t0
-    ds = build_dataset(rec, attrs=run_attributes(aircraft, scenario, rec))
-    write_netcdf(ds, nc)
+        _finalize(writer, sim, monitor, guard, complete=False, reason=e.reason)
+        where = f"; results up to t = {_last_t(sim, writer):.2f} s are in {nc} (complete=0)" if writer else ""
+        sys.stderr.write(f"tiltwing: {e.reason}{where}\n")
+        return e.exit_code
+    except ConfigError as e:
+        if progress is not None:
+            progress.close()
+        _finalize(writer, sim, monitor, guard, complete=False, reason="bad input")
+        return _fail_input(str(e))
+    except Exception as e:
+        if _debug():
+            raise
+        if progress is not None:
+            progress.close()
+        log = _write_error_log(out, e, argv)
+        try:
+            _finalize(writer, sim, monitor, guard, complete=False, reason=f"crashed: {_one_line(e)}")
+        except Exception:
+            pass
+        sys.stderr.write(f"tiltwing: internal error: {_one_line(e)}\n"
+                         f"tiltwing: this is a bug; the traceback is in {log or '(could not write the log)'}"
+                         + (f"; results up to t = {_last_t(sim, writer):.2f} s are in {nc}" if writer else "")
+                         + "\n")
+        return EXIT_INTERNAL
+    if progress is not None:
+        progress.close()
+    if failure is not None:
+        _finalize(writer, sim, monitor, guard, complete=False, reason=f"numerical failure: {failure.message()}",
+                  extra=failure.attrs())
+        sys.stderr.write(f"tiltwing: numerical failure {failure.message()}\n"
+                         f"tiltwing: results up to t = {_last_t(sim, writer):.3f} s are in {nc} (complete=0); "
+                         f"draw them with: tiltwing plot {nc}\n")
+        _warning_totals(monitor, nc)
+        return EXIT_NUMERICAL
+    _finalize(writer, sim, monitor, guard, complete=True, reason="completed")
+    try:
+        return _after_run(args, scenario, out, nc, sim, monitor)
+    except Exception as e:  # the results are complete; a bug in the CSV writer or the figures
+        if _debug():
+            raise
+        log = _write_error_log(out, e, argv)
+        sys.stderr.write(f"tiltwing: internal error after the run: {_one_line(e)}\n"
+                         f"tiltwing: this is a bug; the traceback is in {log or '(could not write the log)'}; "
+                         f"the results in {nc} are complete\n")
+        return EXIT_INTERNAL
+
+
+def _warning_totals(monitor, nc) -> None:
+    if monitor is None or not monitor.warnings:
+        return
+    parts = ", ".join(f"{k} {n} x ({d:.2f} s)" for k, (n, d) in monitor.totals().items())
+    sys.stderr.write(f"tiltwing: {len(monitor.warnings)} warning(s): {parts}; all listed in the 'warnings' "
+                     f"attribute of {nc}\n")
+
+
+def _last_t(sim, writer) -> float:
+    n = writer.n if writer is not None else 0
+    return float(sim.rec_t[n - 1]) if sim is not None and n > 0 else 0.0
+
+
+def _finalize(writer, sim, monitor, guard, complete: bool, reason: str, extra: dict | None = None) -> None:
+    """Final attributes of the results file; no signal may cut this short."""
+    if writer is None:
+        return
+    with guard.critical(raise_pending=False):
+        warnings = monitor.finish() if monitor is not None else []
+        attrs = dict(wall_time_s=sim.wall if sim is not None else 0.0,
+                     simulated_time_s=_last_t(sim, writer),
+                     status="ok" if complete else reason.split(":")[0],
+                     n_warnings=len(warnings), warnings=monitor.summary() if monitor is not None else "")
+        attrs.update(extra or {})
+        from .health import records
+
+        kept = records(sim, 0, writer.n) if sim is not None and sim.n_rec >= writer.n else None
+        writer.close(complete=complete, reason=reason, attrs=attrs, records=kept)
+
+
+def _after_run(args, scenario, out: Path, nc: Path, sim, monitor) -> int:
+    import xarray as xr
+
+    from .plots import write_figures
+    from .results import write_csv
+
+    ds = xr.load_dataset(nc, engine="h5netcdf")
     if args.csv or scenario.output.csv:
         write_csv(ds, out / "results.csv")
     if not args.no_plots:
         write_figures(ds, out)
-    summary(ds, wall, sys.stdout)
-    if rec.meta["status"] != STATUS_OK:
-        sys.stderr.write(f"tiltwing: numerical failure at t = {ds.time.values[-1]:.3f} s: non-finite state; "
-                         f"results up to there are in {nc}\n")
-        return EXIT_NUMERICAL
+    summary(ds, sim.wall, sys.stdout)
+    _warning_totals(monitor, nc)
     return EXIT_OK
 
 
@@ -93,7 +373,7 @@ def summary(ds, wall: float, stream) -> None:
     lines = [
         f"simulated {sim_t:.2f} s in {wall:.2f} s of wall time ({sim_t / wall:.1f} x real time)",
         f"altitude at 12 s: {at('altitude_ft', 12.0):8.1f} ft" if sim_t >= 12.0 else None,
-        f"peak thrust:      {float(ds.thrust.max()) / 1e3:8.2f} kN at {float(t[int(ds.thrust.argmax())]):.2f} s",
+        f"peak thrust:      {float(ds.thrust.max()) / 1e3:8.2f} kN at {float(t[int(np.argmax(ds.thrust.values))]):.2f} s",
         f"speed at the end: {float(ds.speed_kt.values[-1]):8.1f} kt",
         f"altitude at end:  {float(ds.altitude_ft.values[-1]):8.1f} ft",
         f"wing tilt at end: {float(ds.tilt.values[-1]):8.1f} deg",
@@ -109,7 +389,17 @@ def cmd_plot(args) -> int:
     p = Path(args.results)
     if not p.exists():
         return _fail_input(f"{p}: no such results file")
-    ds = xr.load_dataset(p, engine="h5netcdf")
+    try:
+        ds = xr.load_dataset(p, engine="h5netcdf")
+    except Exception as e:
+        if _debug():
+            raise
+        return _fail_input(f"{p}: cannot read the results file: {_one_line(e)}")
+    if ds.sizes.get("time", 0) == 0:
+        return _fail_input(f"{p}: the results file holds no records (reason: {ds.attrs.get('reason', '?')})")
+    if not int(ds.attrs.get("complete", 1)):
+        sys.stderr.write(f"tiltwing: note: {p} is a partial run ({ds.attrs.get('reason', '?')}), "
+                         f"up to t = {float(ds.time[-1]):.2f} s\n")
     made = write_figures(ds, Path(args.out) if args.out else p.parent)
     for m in made:
         print(m)
@@ -130,6 +420,16 @@ def cmd_config(args) -> int:
     return EXIT_OK
 
 
+def _positive(text: str) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number > 0, got {text!r}") from None
+    if not v > 0 or v == float("inf"):
+        raise argparse.ArgumentTypeError(f"expected a number > 0, got {text!r}")
+    return v
+
+
 def parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="tiltwing", description="Tilt-wing rotorcraft dynamics (AIAA 92-0487).")
     sub = ap.add_subparsers(dest="command", required=True)
@@ -141,6 +441,9 @@ def parser() -> argparse.ArgumentParser:
     f.add_argument("--csv", action="store_true", help="also write results.csv")
     f.add_argument("--no-plots", action="store_true", help="do not draw the figures")
     f.add_argument("--quiet", action="store_true", help="no progress bar")
+    f.add_argument("--chunk-s", type=_positive, default=1.0, metavar="S",
+                   help="simulated seconds between health checks and writes of the results file (default 1.0; "
+                        "the same chunks give the same results bit for bit)")
     f.set_defaults(fn=cmd_fly)
     p = sub.add_parser("plot", help="redraw the figures from a results file")
     p.add_argument("results", help="results.nc written by 'tiltwing fly'")
@@ -155,9 +458,14 @@ def parser() -> argparse.ArgumentParser:
 
 
 def main(argv=None) -> int:
-    args = parser().parse_args(argv)
+    argv = list(sys.argv[1:] if argv is None else argv)
     try:
+        args = parser().parse_args(argv)
+        args.argv = argv
         return args.fn(args)
+    except Interrupted as e:
+        sys.stderr.write(f"\ntiltwing: {e.reason}\n")
+        return e.exit_code
     except KeyboardInterrupt:
         sys.stderr.write("\ntiltwing: interrupted\n")
         return EXIT_INTERRUPT

@@ -20,22 +20,25 @@ RAD2DEG = 180.0 / np.pi
 PHASES = ["ground", "climb", "hover", "conversion", "cruise"]
 
 
-def _var(ds, name, dims, data, units, long_name):
-    ds[name] = (dims, np.asarray(data))
-    ds[name].attrs.update(units=units, long_name=long_name)
+COORD_ATTRS = {
+    "time": dict(units="s", long_name="simulated time"),
+    "blade": dict(units="1", long_name="blade index (blade k at azimuth psi + 2 pi k / n_blades)"),
+    "section": dict(units="m", long_name="radius of the Gauss point"),
+}
+GLOBAL_ATTRS = dict(title="tiltwing simulation results",
+                    conventions="CF-1.8 style units; inertial X forward, Z up; see docs/outputs.md")
 
 
-def build_dataset(rec, attrs: dict | None = None) -> xr.Dataset:
+def dataset_rows(rec) -> list[tuple]:
+    """The data variables of the results of ``rec``: (name, dims, data, units, long_name), in order.
+
+    Every row is computed record by record (no variable mixes times), so the rows of a run's records taken
+    chunk by chunk are the rows of the whole run: ResultsWriter relies on it."""
     info = rec.info
     nq, nb = info.n_q, info.n_blades
     s = info.slices
     q, qd = rec.y[:, s["q"]], rec.y[:, s["qdot"]]
     g = rec.diag
-    ds = xr.Dataset(coords=dict(time=("time", rec.t), blade=("blade", np.arange(nb)),
-                                section=("section", info.radii)))
-    ds["time"].attrs.update(units="s", long_name="simulated time")
-    ds["blade"].attrs.update(units="1", long_name="blade index (blade k at azimuth psi + 2 pi k / n_blades)")
-    ds["section"].attrs.update(units="m", long_name="radius of the Gauss point")
     T, dims_b, dims_bs = ("time",), ("time", "blade"), ("time", "blade", "section")
     beta = q[:, 4::3][:, :nb]
     theta = q[:, 5::3][:, :nb]
@@ -69,6 +72,7 @@ def build_dataset(rec, attrs: dict | None = None) -> xr.Dataset:
         ("wing_lift", T, g[:, D["wing_lift"]], "N", "wing lift (perpendicular to the flow; sign of its Z part)"),
         ("wing_drag", T, g[:, D["wing_drag"]], "N", "wing drag (along the flow)"),
         ("wing_alpha", T, g[:, D["wing_alpha"]] * RAD2DEG, "deg", "wing angle of attack at the aerodynamic centre"),
+        ("wing_airspeed", T, g[:, D["wing_V"]], "m/s", "air speed at the wing aerodynamic centre"),
         ("wing_force_x", T, g[:, D["wing_Fx"]], "N", "wing aerodynamic force along X"),
         ("wing_force_z", T, g[:, D["wing_Fz"]], "N", "wing aerodynamic force along Z"),
         ("fuselage_force_x", T, g[:, D["fus_Fx"]], "N", "fuselage drag along X"),
@@ -96,13 +100,18 @@ def build_dataset(rec, attrs: dict | None = None) -> xr.Dataset:
         ("section_CC", dims_bs, rec.sec[..., 3], "1", "section chord-force coefficient"),
         ("section_normal_force", dims_bs, rec.sec[..., 5], "N/m", "section normal force per unit span"),
     ]
-    for name, dims, data, units, long_name in rows:
-        _var(ds, name, dims, data, units, long_name)
-    ds.attrs.update(
-        title="tiltwing simulation results",
-        conventions="CF-1.8 style units; inertial X forward, Z up; see docs/outputs.md",
-        complete=1,
-    )
+    return rows
+
+
+def build_dataset(rec, attrs: dict | None = None) -> xr.Dataset:
+    info = rec.info
+    coords = dict(time=xr.Variable("time", rec.t, attrs=COORD_ATTRS["time"]),
+                  blade=xr.Variable("blade", np.arange(info.n_blades), attrs=COORD_ATTRS["blade"]),
+                  section=xr.Variable("section", info.radii, attrs=COORD_ATTRS["section"]))
+    data_vars = {name: xr.Variable(dims, np.asarray(data), attrs=dict(units=units, long_name=long_name))
+                 for name, dims, data, units, long_name in dataset_rows(rec)}
+    ds = xr.Dataset({**coords, **data_vars})  # dimension coordinates first, as before
+    ds.attrs.update(GLOBAL_ATTRS, complete=1)
     if attrs:
         ds.attrs.update({k: v for k, v in attrs.items() if v is not None})
     return ds
@@ -110,6 +119,130 @@ def build_dataset(rec, attrs: dict | None = None) -> xr.Dataset:
 
 def write_netcdf(ds: xr.Dataset, path: Path) -> None:
     ds.to_netcdf(path, engine="h5netcdf")
+
+
+#: ``reason`` of a results file while its run is going (and after a hard kill that left no time to say more)
+REASON_RUNNING = "in progress (or the run was killed without a chance to close the file)"
+
+
+class ResultsWriter:
+    """The results file written as the run goes (netCDF-4 via h5netcdf; docs/reliability.md).
+
+    The file is created at the start with every variable of build_dataset (units, long names), an unlimited
+    ``time`` dimension and the global attributes complete=0, reason=REASON_RUNNING. ``append(records)``
+    grows the time dimension by the new records and flushes the HDF5 file, so the file on disk is always a
+    readable dataset of the run up to the last chunk written. ``close(complete, reason, attrs)`` sets the
+    final attributes (complete=1 only for a run that reached its end time) and closes it.
+
+    Without ``overwrite`` the file is created exclusively: an existing file raises FileExistsError.
+    """
+
+    def __init__(self, path: Path, info, attrs: dict | None = None, overwrite: bool = False,
+                 chunk_records: int = 100):
+        import h5netcdf
+        import h5py
+
+        from .simulate import Records
+
+        self.path = Path(path)
+        self._h5 = h5py.File(self.path, "w" if overwrite else "x", track_order=True)
+        try:
+            self._nc = h5netcdf.File(self._h5, "w")
+            empty = Records(t=np.zeros(0), y=np.zeros((0, info.n_y)), diag=np.zeros((0, N_DIAG + info.n_blades)),
+                            sec=np.zeros((0, info.n_blades, info.n_points, 8)), info=info)
+            ds = build_dataset(empty)
+            nc = self._nc
+            nc.dimensions = {"time": None, "blade": info.n_blades, "section": info.n_points}
+            for name in ("time", "blade", "section"):
+                c = ds[name]
+                v = nc.create_variable(name, c.dims, c.dtype, chunks=(chunk_records,) if name == "time" else None)
+                if name != "time":
+                    v[...] = c.values
+                v.attrs.update(c.attrs)
+            for name, da in ds.data_vars.items():
+                shape = tuple(chunk_records if d == "time" else ds.sizes[d] for d in da.dims)
+                v = nc.create_variable(name, da.dims, da.dtype, chunks=shape)
+                v.attrs.update(da.attrs)
+            self._dsets = {name: self._h5[name] for name in ["time", *ds.data_vars]}
+            self.attrs = dict(ds.attrs)
+            self.attrs.update({k: v for k, v in (attrs or {}).items() if v is not None})
+            self.attrs.update(complete=0, reason=REASON_RUNNING)
+            nc.attrs.update(self.attrs)
+            self.n = 0
+            self.flush()
+        except BaseException:
+            self._h5.close()
+            raise
+
+    def flush(self) -> None:
+        self._nc.flush()
+        self._h5.flush()
+
+    def append(self, rec) -> None:
+        """Append the records of a chunk (simulate.Records) and flush."""
+        from h5py import h5s
+
+        n0, n1 = self.n, self.n + len(rec.t)
+        if n1 == n0:
+            return
+        data = dict(time=rec.t)
+        data.update((name, d) for name, _dims, d, _u, _l in dataset_rows(rec))
+        for name, dset in self._dsets.items():  # h5py datasets of the time-dependent variables
+            # low-level h5py (5x faster than dset.resize + dset[...] = for ~60 small writes a chunk)
+            a = np.ascontiguousarray(data[name], dtype=dset.dtype)
+            rest = a.shape[1:]
+            dset.id.set_extent((n1, *rest))
+            fspace = dset.id.get_space()
+            fspace.select_hyperslab((n0,) + (0,) * len(rest), a.shape)
+            dset.id.write(h5s.create_simple(a.shape), fspace, a)
+        self.n = n1
+        self._nc.attrs["simulated_time_s"] = float(rec.t[-1])
+        self.flush()
+
+    __call__ = append
+
+    def set_attrs(self, **attrs) -> None:
+        a = {k: v for k, v in attrs.items() if v is not None}
+        self.attrs.update(a)
+        self._nc.attrs.update(a)
+        self.flush()
+
+    def close(self, complete: bool, reason: str, attrs: dict | None = None, records=None) -> None:
+        """Final attributes and close (idempotent).
+
+        With ``records`` (all the records appended, e.g. kept in memory by the run), the file is then
+        rewritten once, atomically (temporary file, fsync, rename), with a fixed-size time dimension:
+        the same variables, values and attributes, but quick to open (h5netcdf sizes an unlimited dimension
+        by visiting every variable, which makes opening the streamed file take seconds). If the rewrite
+        fails, the streamed file stays, closed and complete in its attributes.
+        """
+        if self._h5 is None:
+            return
+        a = {k: v for k, v in dict(attrs or {}).items() if v is not None}
+        a.update(complete=int(bool(complete)), reason=reason)
+        self.attrs.update(a)
+        try:
+            self._nc.attrs.update(a)
+            self.flush()
+            self._nc.close()
+        finally:
+            self._h5.close()
+            self._h5 = None
+        if records is not None and len(records.t) == self.n:
+            self._rewrite(build_dataset(records, attrs=self.attrs))
+
+    def _rewrite(self, ds: xr.Dataset) -> None:
+        import os
+
+        tmp = self.path.with_name(self.path.name + ".tmp")
+        try:
+            ds.to_netcdf(tmp, engine="h5netcdf")
+            with open(tmp, "rb+") as f:
+                os.fsync(f.fileno())
+            os.replace(tmp, self.path)
+        finally:
+            if tmp.exists():
+                tmp.unlink()
 
 
 def write_csv(ds: xr.Dataset, path: Path) -> None:

@@ -35,14 +35,14 @@ def _record(p, w, t, y, i, rec_t, rec_y, rec_diag, rec_sec):
 
 
 @njit(cache=True)
-def advance(p, w, y, t0, h, n_steps, rec_every, step0, rec_t, rec_y, rec_diag, rec_sec, rec0):
-    """Advance y in place by n_steps RK4 steps from t0; record at steps that are multiples of rec_every
-    (counting from step0, the global index of the first step). Returns (steps done, records written, status).
+def advance(p, w, y, h, n_steps, rec_every, step0, rec_t, rec_y, rec_diag, rec_sec, rec0):
+    """Advance y in place by n_steps RK4 steps from step step0 (time step0 h); record at the global steps that
+    are multiples of rec_every. Returns (steps done, records written, status).
     """
     ny = y.shape[0]
     nrec = rec0
     for n in range(n_steps):
-        t = t0 + n * h
+        t = (step0 + n) * h  # from the global step index: the same times whatever the chunking
         if (step0 + n) % rec_every == 0 and nrec < rec_t.shape[0]:
             _record(p, w, t, y, nrec, rec_t, rec_y, rec_diag, rec_sec)
             nrec += 1
@@ -113,7 +113,7 @@ class Simulation:
     def run_chunk(self, n_steps: int) -> int:
         n_steps = min(n_steps, self.n_steps - self.step)
         t0 = _time.perf_counter()
-        done, nrec, status = advance(self.params, self.work, self.y, self.t, self.h, n_steps, self.rec_every,
+        done, nrec, status = advance(self.params, self.work, self.y, self.h, n_steps, self.rec_every,
                                      self.step, self.rec_t, self.rec_y, self.rec_diag, self.rec_sec,
                                      self.n_rec)
         self.wall += _time.perf_counter() - t0
