@@ -52,15 +52,18 @@ def _aero_loop(p, w, y, reps):
 
 
 @njit(cache=True)
-def _inflow_control_loop(p, reps):
+def _inflow_control_loop(p, vals, reps):
+    """Inputs read from an array, so that the compiler cannot hoist the calls out of the loop."""
     s = 0.0
+    n = vals.shape[0]
     for i in range(reps):
-        s += inflow_rate(10.0 + 1e-9 * i, 2e4, 1.0, 50.0, p.rho, p.radius, p.M11)
-        a, _ = collective_accel(0.2, 0.0, 0.005, 0.0051, 0.1, 40.0, p.sigma, p.a_lift, p.K, p.tau, p.theta_min,
-                                p.theta_max)
-        T, _, _ = thrust_command(p.M_total, 9.80665, 1.0, 60.0, 0.0, 0.0, 60.1, 0.1, p.K_p, p.K_v, 50.0, 2.0,
-                                 49.0, p.K_u, -1000.0, 5000.0, p.delta_hold, p.delta_speed, p.T_min, p.T_max,
-                                 p.T_band)
+        v = vals[i % n]
+        s += inflow_rate(10.0 * v, 2e4 * v, 1.0, 50.0 * v, p.rho, p.radius, p.M11)
+        a, _ = collective_accel(0.2 * v, 0.0, 0.005 * v, 0.0051, 0.1, 40.0, p.sigma, p.a_lift, p.K, p.tau,
+                                p.theta_min, p.theta_max)
+        T, _, _ = thrust_command(p.M_total, 9.80665, 1.0 * v, 60.0, 0.0, 0.0, 60.1 * v, 0.1, p.K_p, p.K_v, 50.0,
+                                 2.0, 49.0 * v, p.K_u, -1000.0, 5000.0, p.delta_hold, p.delta_speed, p.T_min,
+                                 p.T_max, p.T_band)
         s += a + T
     return s
 
@@ -82,12 +85,13 @@ def run():
     _rhs_loop(p, w, t, y, 10)
     _mb_loop(p, w, y, 10)
     _aero_loop(p, w, y, 10)
-    _inflow_control_loop(p, 10)
+    vals = np.linspace(0.9, 1.1, 97)
+    _inflow_control_loop(p, vals, 10)
     out = {
         "rhs_total_us": median_us(lambda r: _rhs_loop(p, w, t, y, r), 20000),
         "multibody_us": median_us(lambda r: _mb_loop(p, w, y, r), 20000),
         "aerodynamics_blades_us": median_us(lambda r: _aero_loop(p, w, y, r), 20000),
-        "inflow_and_control_us": median_us(lambda r: _inflow_control_loop(p, r), 20000),
+        "inflow_and_control_us": median_us(lambda r: _inflow_control_loop(p, vals, r), 20000),
     }
     out["rest_wing_fuselage_structure_glue_us"] = (out["rhs_total_us"] - out["multibody_us"]
                                                    - out["aerodynamics_blades_us"] - out["inflow_and_control_us"])
