@@ -106,6 +106,20 @@ class Progress:
         self.t0 = time.perf_counter()
         self.drawn = False
 
+    def warming(self) -> None:
+        """Shown while the kernels compile or load from the cache, so the bar's rate excludes it."""
+        self.stream.write("preparing the compiled kernels (a first run compiles them: about 30 s) ...")
+        self.stream.flush()
+        self.drawn = True
+
+    def start(self) -> None:
+        """The time loop starts now: the real-time factor is measured from here."""
+        self.t0 = time.perf_counter()
+        if self.drawn:
+            self.stream.write("\r" + " " * 80 + "\r")
+            self.stream.flush()
+            self.drawn = False
+
     def __call__(self, sim) -> None:
         t = sim.t
         frac = min(1.0, t / self.t_end)

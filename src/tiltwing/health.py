@@ -438,7 +438,11 @@ def fly(sim, chunk_s: float = 1.0, progress=None, monitor: Monitor | None = None
 
     critical = guard.critical if guard is not None else contextlib.nullcontext
     chunk = chunk_steps(sim, chunk_s)
+    if progress is not None and hasattr(progress, "warming"):
+        progress.warming()
     warm_up(sim)
+    if progress is not None and hasattr(progress, "start"):
+        progress.start()
     failure = None
     while sim.step < sim.n_steps:
         with critical():
