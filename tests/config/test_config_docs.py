@@ -27,5 +27,5 @@ def test_reference_lists_every_field_with_unit_default_and_meaning():
                 row = next(ln for ln in block.splitlines() if ln.startswith(f"| `{name}` |"))
                 cells = [c.strip() for c in re.split(r"(?<!\\)\|", row.strip("|"))]
                 assert len(cells) == 6 and all(cells[i] for i in (1, 2, 4)), row  # unit, default, meaning
-    assert "| `radius_m` | m | 5 | > 0 |" in md
+    assert "| `radius_m` | m | 5 | > 0, <= 1000 |" in md
     assert "`twist_rad` (rad)" in md and "`speed_m_s` (m/s)" in md

@@ -96,7 +96,8 @@ CASES = [
     ("output step not a multiple", "s", {"solver.output_step_s": 0.0015}, "solver.output_step_s", "0.0015",
      "an integer multiple of step_s = 0.001 s"),
     ("step too big", "s", {"solver.step_s": 0.005}, "solver.step_s", "0.005", "<= 0.002 s (MAX_STEP_S"),
-    ("step zero", "s", {"solver.step_s": 0.0}, "solver.step_s", "0.0", "> 0 s"),
+    ("step zero", "s", {"solver.step_s": 0.0}, "solver.step_s", "0.0", ">= 1e-06 s (MIN_STEP_S"),
+    ("step below MIN_STEP_S", "s", {"solver.step_s": 1e-9}, "solver.step_s", "1e-09", ">= 1e-06 s (MIN_STEP_S"),
     ("negative speed", "s", {"cruise.speed_kt": -200.0}, "cruise.speed_kt", "-200.0", "> 0 kt"),
     ("altitude hold tilt >= final tilt", "s", {"conversion.altitude_hold_until_deg": 90.0},
      "conversion.altitude_hold_until_deg", "90.0", "< tilt_deg = 85 deg"),
@@ -120,6 +121,55 @@ CASES = [
     ("string for bool", "s", {"output.netcdf": "yes"}, "output.netcdf", '"yes"', "true or false"),
     ("unknown scenario key", "s", {"cruise.sped_kt": 200.0}, "cruise.sped_kt", "unknown key",
      "did you mean 'speed_kt'"),
+    # --- physical upper bounds (a magnitude that would overflow the model, or beyond any rotorcraft)
+    ("wing mass 1e300", "a", {"wing.mass_kg": 1e300}, "wing.mass_kg", "1e+300", "<= 100000 kg (MAX_MASS_KG"),
+    ("fuselage mass", "a", {"fuselage.mass_kg": 2e5}, "fuselage.mass_kg", "200000.0", "<= 100000 kg"),
+    ("hub mass", "a", {"hub.mass_kg": 1e6}, "hub.mass_kg", "1000000.0", "<= 100000 kg"),
+    ("blade mass", "a", {"blade.mass_kg": 1e6}, "blade.mass_kg", "1000000.0", "<= 100000 kg"),
+    ("link mass", "a", {"blade.pitch_link_mass_kg": 1e6}, "blade.pitch_link_mass_kg", "1000000.0",
+     "<= 100000 kg"),
+    ("wing offset 1e300", "a", {"wing.cm_offset_m": [0.0, 0.0, 1e300]}, "wing.cm_offset_m[2]", "1e+300",
+     "<= 1000 m (MAX_LENGTH_M"),
+    ("aero centre offset negative", "a", {"wing.aero_centre_offset_m": [-2000.0, 0.0, 0.0]},
+     "wing.aero_centre_offset_m[0]", "-2000.0", ">= -1000 m (MAX_LENGTH_M"),
+    ("pivot height", "a", {"wing.pivot_height_m": -5000.0}, "wing.pivot_height_m", "-5000.0", ">= -1000 m"),
+    ("rotor radius", "a", {"rotor.radius_m": 2000.0}, "rotor.radius_m", "2000.0", "<= 1000 m"),
+    ("rotor chord", "a", {"rotor.chord_m": 2000.0}, "rotor.chord_m", "2000.0", "<= 1000 m"),
+    ("wing span", "a", {"wing.span_m": 1e4}, "wing.span_m", "10000.0", "<= 1000 m"),
+    ("hub distance", "a", {"hub.distance_from_pivot_m": 1e4}, "hub.distance_from_pivot_m", "10000.0",
+     "<= 1000 m"),
+    ("flat-plate area", "a", {"fuselage.flat_plate_area_z_m2": 1e7}, "fuselage.flat_plate_area_z_m2",
+     "10000000.0", "<= 1e+06 m^2 (MAX_AREA_M2"),
+    ("inertia element", "a", {"wing.inertia_kg_m2": [[1366.0, 0.0, 0.0], [0.0, 1e8, 0.0], [0.0, 0.0, 1334.0]]},
+     "wing.inertia_kg_m2[1][1]", "100000000.0", "<= 1e+07 kg m^2 (MAX_INERTIA_KG_M2"),
+    ("hub inertia", "a", {"hub.transverse_inertia_kg_m2": 1e8}, "hub.transverse_inertia_kg_m2", "100000000.0",
+     "<= 1e+07 kg m^2"),
+    ("blade inertia", "a", {"blade.inertia_kg_m2": [1e8, 1e8, 1e8]}, "blade.inertia_kg_m2[0]", "100000000.0",
+     "<= 1e+07 kg m^2"),
+    ("link inertia", "a", {"blade.link_inertia_kg_m2": 1e8}, "blade.link_inertia_kg_m2", "100000000.0",
+     "<= 1e+07 kg m^2"),
+    ("wind 1e300", "a", {"air.wind_m_s": [0.0, 1e300, 0.0]}, "air.wind_m_s[1]", "1e+300",
+     "<= 150 m/s (MAX_WIND_M_S"),
+    ("wind below -150", "a", {"air.wind_m_s": [-200.0, 0.0, 0.0]}, "air.wind_m_s[0]", "-200.0", ">= -150 m/s"),
+    ("rig wind", "s", {"rig.wind_m_s": [0.0, 0.0, -151.0]}, "rig.wind_m_s[2]", "-151.0", ">= -150 m/s"),
+    ("gravity", "a", {"air.gravity_m_s2": 6.7e7}, "air.gravity_m_s2", "67000000.0",
+     "<= 100 m/s^2 (MAX_GRAVITY_M_S2"),
+    ("air density", "a", {"air.density_kg_m3": 5e16}, "air.density_kg_m3", "5e+16", "<= 10 kg/m^3 (MAX_DENSITY"),
+    ("speed of sound", "a", {"air.speed_of_sound_m_s": 1e300}, "air.speed_of_sound_m_s", "1e+300",
+     "<= 2000 m/s (MAX_SPEED_OF_SOUND_M_S"),
+    ("speed of sound zero", "a", {"air.speed_of_sound_m_s": 0.0}, "air.speed_of_sound_m_s", "0.0", "> 0 m/s"),
+    ("stop stiffness", "a", {"rotor.stop_stiffness_N_m_per_rad": 1e12}, "rotor.stop_stiffness_N_m_per_rad",
+     "1000000000000.0", "<= 1e+10 N m/rad (MAX_STIFFNESS"),
+    ("stop damping", "a", {"rotor.stop_damping_N_m_s_per_rad": 1e9}, "rotor.stop_damping_N_m_s_per_rad",
+     "1000000000.0", "<= 1e+08 N m s/rad (MAX_DAMPING"),
+    ("lag spring", "a", {"rotor.lag_spring_N_m_per_rad": 1e11}, "rotor.lag_spring_N_m_per_rad",
+     "100000000000.0", "<= 1e+10 N m/rad"),
+    ("lag damper", "a", {"rotor.lag_damper_N_m_s_per_rad": 1e9}, "rotor.lag_damper_N_m_s_per_rad",
+     "1000000000.0", "<= 1e+08 N m s/rad"),
+    ("gear stiffness", "a", {"landing_gear.stiffness_z_N_per_m": 1e11}, "landing_gear.stiffness_z_N_per_m",
+     "100000000000.0", "<= 1e+10 N/m"),
+    ("gear damping", "a", {"landing_gear.damping_x_N_s_per_m": 1e9}, "landing_gear.damping_x_N_s_per_m",
+     "1000000000.0", "<= 1e+08 N s/m"),
 ]
 
 
@@ -233,3 +283,105 @@ def test_cross_file_checks(s_patch, a_patch, path, value, limit):
 
 def test_compatible_defaults():
     check_compatible(Aircraft(), Scenario())
+
+
+# ---- explicit RK4 stability of the stiff modes at the chosen step (check_compatible) -------------------
+
+_LIGHT_BLADE = {"blade.mass_kg": 4.0, "rotor.stop_stiffness_N_m_per_rad": 3.0e6,
+                "rotor.stop_damping_N_m_s_per_rad": 1.0e4, "rotor.lag_spring_N_m_per_rad": 5.0e3,
+                "rotor.lag_damper_N_m_s_per_rad": 250.0, "air.density_kg_m3": 10.0}
+
+# (id, scenario patch, aircraft patch, file reported, field path, value as shown, text naming the limit);
+# limits at 1 ms: I_beta = 307.3 kg m^2, I_zeta = 288.8 kg m^2, total mass 2000 kg
+STABILITY = [
+    ("flap stop stiffness", {}, {"rotor.stop_stiffness_N_m_per_rad": 1e9}, "plane.toml",
+     "rotor.stop_stiffness_N_m_per_rad", "1000000000.0",
+     "<= 3.07e+08 N m/rad for solver.step_s = 0.001 s (flight.toml) (step x omega <= 1, omega = sqrt(k / I_beta)"),
+    ("flap stop damping", {}, {"rotor.stop_damping_N_m_s_per_rad": 1e6}, "plane.toml",
+     "rotor.stop_damping_N_m_s_per_rad", "1000000.0",
+     "<= 3.07e+05 N m s/rad for solver.step_s = 0.001 s (flight.toml) (step x c / I_beta <= 1"),
+    ("lag spring", {}, {"rotor.lag_spring_N_m_per_rad": 1e9}, "plane.toml", "rotor.lag_spring_N_m_per_rad",
+     "1000000000.0", "<= 2.89e+08 N m/rad for solver.step_s = 0.001 s (flight.toml) (step x omega <= 1"),
+    ("lag damper", {}, {"rotor.lag_damper_N_m_s_per_rad": 1e6}, "plane.toml", "rotor.lag_damper_N_m_s_per_rad",
+     "1000000.0", "<= 2.89e+05 N m s/rad for solver.step_s = 0.001 s (flight.toml) (step x c / I_zeta <= 1"),
+    ("gear z stiffness", {}, {"landing_gear.stiffness_z_N_per_m": 5e9}, "plane.toml",
+     "landing_gear.stiffness_z_N_per_m", "5000000000.0",
+     "<= 2e+09 N/m for solver.step_s = 0.001 s (flight.toml) (step x omega <= 1, omega = sqrt(k / m)"),
+    ("gear z damping", {}, {"landing_gear.damping_z_N_s_per_m": 5e6}, "plane.toml",
+     "landing_gear.damping_z_N_s_per_m", "5000000.0", "<= 2e+06 N s/m for solver.step_s = 0.001 s"),
+    ("gear x stiffness", {}, {"landing_gear.stiffness_x_N_per_m": 5e9}, "plane.toml",
+     "landing_gear.stiffness_x_N_per_m", "5000000000.0", "<= 2e+09 N/m for solver.step_s = 0.001 s"),
+    ("gear x damping (property test)", {}, {"landing_gear.damping_x_N_s_per_m": 4e7}, "plane.toml",
+     "landing_gear.damping_x_N_s_per_m", "40000000.0",
+     "<= 2e+06 N s/m for solver.step_s = 0.001 s (flight.toml) (step x c / m <= 1; m = 2000 kg, the total mass"),
+    ("limit scales with the step", {"solver.step_s": 0.002}, {"rotor.stop_stiffness_N_m_per_rad": 1e8},
+     "plane.toml", "rotor.stop_stiffness_N_m_per_rad", "100000000.0",
+     "<= 7.68e+07 N m/rad for solver.step_s = 0.002 s"),
+    ("blade mass 1.6 g (property test)", {}, {"blade.mass_kg": 0.0016}, "plane.toml",
+     "rotor.stop_stiffness_N_m_per_rad", "30000000.0", "for solver.step_s = 0.001 s (flight.toml) (step x omega"),
+    ("impulsive aerodynamic states", {}, {"air.speed_of_sound_m_s": 2000.0}, "flight.toml", "solver.step_s",
+     "0.001", "<= 0.000422 s for the impulsive aerodynamic states of the blade sections with "
+     "air.speed_of_sound_m_s = 2000 m/s"),
+    ("aerodynamic flap damping", {}, _LIGHT_BLADE, "flight.toml", "solver.step_s", "0.001",
+     "<= 0.000348 s for the aerodynamic flap damping of the blades"),
+]
+
+
+@pytest.mark.parametrize("s_patch, a_patch, file, path, value, limit", [c[1:] for c in STABILITY],
+                         ids=[c[0] for c in STABILITY])
+def test_step_stability_checks(s_patch, a_patch, file, path, value, limit):
+    a = aircraft_from_dict(nested(a_patch))
+    s = scenario_from_dict(nested(s_patch))
+    with pytest.raises(ConfigError) as info:
+        check_compatible(a, s, aircraft_source="plane.toml", scenario_source="flight.toml")
+    err = info.value
+    (p,) = [p for p in err.problems if p.path == path]
+    assert p.file == file and p.kind == "compatibility"
+    text = str(err)
+    line = next(ln for ln in text.splitlines() if f"- {path} = " in ln)
+    assert value in line and limit in line, text
+    assert "flight.toml" in text and "plane.toml" in text
+
+
+def test_step_stability_margin_of_the_defaults():
+    """The reference aircraft passes with margin at the default step, and at MAX_STEP_S too."""
+    from tiltwing.config import MAX_STEP_S
+    from tiltwing.config.loading import MAX_STEP_X_AERO_RATE, MAX_STEP_X_RATE, step_rates
+
+    a = Aircraft()
+    assert a.stop_frequency_rad_s == pytest.approx(312.0, abs=0.5)
+    rates = step_rates(a, Scenario())
+    assert rates["rotor.stop_stiffness_N_m_per_rad"] == pytest.approx(0.312, abs=1e-3)
+    assert max(v for k, v in rates.items() if k != "aero") < 0.35 * MAX_STEP_X_RATE
+    assert rates["aero"] < 0.45 * MAX_STEP_X_AERO_RATE
+    s = scenario_from_dict({"solver": {"step_s": MAX_STEP_S}})
+    check_compatible(a, s)
+    assert max(step_rates(a, s).values()) < MAX_STEP_X_AERO_RATE
+
+
+def test_step_checks_skip_what_does_not_act():
+    """The gear does not act on the whirl tower (fuselage clamped), the aerodynamic states not in vacuum."""
+    gear = aircraft_from_dict(nested({"landing_gear.damping_x_N_s_per_m": 4e7}))
+    check_compatible(gear, scenario_from_dict(nested({"rig.mode": "whirl_tower"})))
+    hot = aircraft_from_dict(nested({"air.speed_of_sound_m_s": 2000.0}))
+    check_compatible(hot, scenario_from_dict(nested({"rig.vacuum": True})))
+    with pytest.raises(ConfigError):
+        check_compatible(gear, Scenario())
+
+
+def test_a_shorter_step_cures_it():
+    a = aircraft_from_dict(nested({"rotor.stop_stiffness_N_m_per_rad": 1e9}))
+    check_compatible(a, scenario_from_dict({"solver": {"step_s": 0.0005}}))
+
+
+# ---- unreadable paths ------------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("path, words", [("a\x00b.toml", "embedded null byte"),
+                                         ("~no_such_user_xyz/a.toml", "not a usable file path")])
+def test_unusable_path_is_a_config_error(path, words):
+    with pytest.raises(ConfigError) as info:
+        load_aircraft(path)
+    (p,) = info.value.problems
+    text = str(info.value)
+    assert p.kind == "file" and words in text
+    assert all(line.isprintable() for line in text.splitlines())  # the NUL byte is shown escaped

@@ -20,18 +20,26 @@ SLOW_FLIGHT = """
 step_s = 0.0005
 """
 
-#: an injected numerical failure (docs/reliability.md): an absurd flap-stop stiffness with the up stop at 5 deg;
-#: the rotor is held at speed from t = 0 (no spin-up on the droop stop), so the blades meet the up stop when
-#: the collective rises in the climb and the explicit step diverges there.
+#: an injected numerical failure (docs/reliability.md): a flap stop far past the explicit step's stability limit
+#: (h omega = 5.7, h c / I_beta = 325) with the up stop at 5 deg; the rotor is held at speed from t = 0 (no
+#: spin-up on the droop stop), so the blades meet the up stop when the collective rises in the climb and the
+#: explicit step diverges there. config refuses it (check_compatible), so it is flown with that check disabled
+#: (UNCHECKED, cli_unchecked, unchecked_steps).
 FAILING_AIRCRAFT = """
 [rotor]
 up_stop_deg = 5.0
-stop_stiffness_N_m_per_rad = 1.0e12
+stop_stiffness_N_m_per_rad = 1.0e10
+stop_damping_N_m_s_per_rad = 1.0e8
 """
 FAILING_SCENARIO = """
 [rig]
 rotor_speed = "held"
 """
+
+
+#: ``python -c`` program: the CLI with config's explicit-step stability checks disabled
+UNCHECKED = ("import sys, tiltwing.config.loading as L; L.step_rates = lambda a, s: {}; "
+             "from tiltwing.cli import main; sys.exit(main(sys.argv[1:]))")
 
 
 def env() -> dict:
@@ -50,6 +58,20 @@ def cli(*args, cwd=None, timeout=120) -> subprocess.CompletedProcess:
     """``python -m tiltwing.cli ARGS`` as a subprocess."""
     return subprocess.run([sys.executable, "-m", "tiltwing.cli", *map(str, args)], cwd=cwd, env=env(),
                           capture_output=True, text=True, timeout=timeout)
+
+
+def cli_unchecked(*args, cwd=None, timeout=120) -> subprocess.CompletedProcess:
+    """``cli`` with config's explicit-step stability checks disabled (to fly FAILING_AIRCRAFT)."""
+    return subprocess.run([sys.executable, "-c", UNCHECKED, *map(str, args)], cwd=cwd, env=env(),
+                          capture_output=True, text=True, timeout=timeout)
+
+
+@pytest.fixture
+def unchecked_steps(monkeypatch):
+    """In-process: config's explicit-step stability checks disabled (to fly FAILING_AIRCRAFT)."""
+    import tiltwing.config.loading as loading
+
+    monkeypatch.setattr(loading, "step_rates", lambda a, s: {})
 
 
 class Running:

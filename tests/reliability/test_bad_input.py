@@ -59,7 +59,9 @@ CASES = [
      ["rig.collective_schedule", "at least 2 points"]),
     ("unknown scenario key", "s", "[solver]\nstep = 0.001\n", ["solver.step", "unknown key", "did you mean 'step_s'"]),
     # --- run size (health.preflight, before anything is allocated)
-    ("too many steps", "s", "[solver]\nstep_s = 1e-9\n", ["solver.step_s", "1e-09", "at most 1e+09 steps"]),
+    ("step below MIN_STEP_S", "s", "[solver]\nstep_s = 1e-9\n", ["solver.step_s", "1e-09", ">= 1e-06 s"]),
+    ("too many steps", "s", "[solver]\nstep_s = 1e-6\nend_time_s = 2000.0\n[cruise]\nend_s = 2000.0\n",
+     ["solver.step_s", "1e-06", "at most 1e+09 steps"]),
     ("too many records", "s", "[solver]\nstep_s = 1e-6\noutput_step_s = 1e-6\n",
      ["solver.output_step_s", "1e-06", "at most 1e+07 records"]),
     # --- the two files together (check_compatible)
@@ -127,7 +129,8 @@ def test_unexpected_error_while_loading_is_one_line(tmp_path, run_main, monkeypa
 
 def test_nul_byte_in_path(tmp_path, run_main):
     rc, _, err = run_main("fly", "--aircraft", "a\x00b.toml", "--out", tmp_path / "o", "--quiet")
-    assert rc == 2 and "Traceback" not in err and len(err.strip().splitlines()) == 1
+    assert rc == 2 and "Traceback" not in err and "\x00" not in err
+    assert "'a\\x00b.toml'" in err and "embedded null byte" in err and "unexpected error" not in err
 
 
 def test_out_is_a_file(tmp_path, run_main):

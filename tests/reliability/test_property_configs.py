@@ -2,21 +2,19 @@
 of random types, unknown keys added, keys and sections dropped -- is either refused with ConfigError, or
 accepted, and then the model builds and a short run (0.05 s) gives finite results. Never another exception.
 
-Accepted configurations in a known gap of the config checks (_fuzz.known_gap: explicit-step stability and
-magnitude limits the config package does not enforce yet; docs/reliability.md) must at least be stopped by
-the health check (exit code 3 in the CLI) rather than give non-finite results silently. The strict xfail
-tests below turn into failures once config refuses them: then drop them and the known_gap filter.
+The configurations this test once found accepted but not flyable (explicit RK4 past its stability limit, or a
+magnitude that overflows; docs/reliability.md "Known gaps") are now refused by config, with the field, the
+value and the limit in the message; the health check still stops them if config is bypassed.
 """
 
 from __future__ import annotations
 
-import numpy as np
 import pytest
-from _fuzz import AIRCRAFT0, SCENARIO0, accept_or_refuse, apply, configs, finite_run, known_gap, short_run
+from _fuzz import AIRCRAFT0, SCENARIO0, accept_or_refuse, apply, configs, finite_run, short_run
 from conftest import write
 from hypothesis import HealthCheck, event, given, settings
 
-from tiltwing.config import ConfigError, aircraft_from_dict, check_compatible, scenario_from_dict
+from tiltwing.config import Aircraft, ConfigError, aircraft_from_dict, check_compatible, scenario_from_dict
 
 EXAMPLES = 60
 
@@ -29,37 +27,28 @@ def test_accepted_and_finite_or_refused(mutations):
     if r is None:
         event("refused (ConfigError)")
         return
-    ac, sc = r
-    sim = short_run(ac, sc)
-    if finite_run(sim):
-        event("accepted, short run finite")
-        return
-    event("accepted, known gap")
-    gap = known_gap(ac, sc)
-    assert gap is not None, f"accepted, but the short run is not finite: {muts_a} {muts_s}"
-    # a known gap: the health check must catch it (it is what makes the CLI exit with 3)
-    from tiltwing.health import Monitor
-
-    f = Monitor(sim.params, sim.info, sc.solver.output_step_s).check(sim, 0, sim.n_rec, sim.status)
-    assert f is not None, gap
+    event("accepted, short run finite")
+    assert finite_run(short_run(*r)), f"accepted, but the short run is not finite: {muts_a} {muts_s}"
 
 
 def test_defaults_accepted_and_finite():
     r = accept_or_refuse(AIRCRAFT0, SCENARIO0)
-    assert r is not None and known_gap(*r) is None and finite_run(short_run(*r))
+    assert r is not None and finite_run(short_run(*r))
 
 
-# configurations found by the property test: accepted today, non-finite within 0.05 s (explicit RK4 past its
-# stability limit, or overflow). Proposed config limits in docs/reliability.md "Known gaps".
+# configurations found by the property test: once accepted, non-finite within 0.05 s (explicit RK4 past its
+# stability limit, or overflow). (id, aircraft field, value, field reported, text of the limit)
 GAPS = [
-    ("gear x damping 1000x", ("landing_gear", "damping_x_N_s_per_m"), 4.0e7),
-    ("blade mass 1.6 g", ("blade", "mass_kg"), 0.0016),
-    ("wind 1e300 m/s", ("air", "wind_m_s"), [0.0, 1e300, 0.0]),
-    ("gravity 6.7e7 m/s^2", ("air", "gravity_m_s2"), 6.7e7),
-    ("wing mass 1e300 kg", ("wing", "mass_kg"), 1e300),
-    ("wing cm offset 1e300 m", ("wing", "cm_offset_m"), [0.0, 0.0, 1e300]),
-    ("air density 5e16", ("air", "density_kg_m3"), 5e16),
-    ("speed of sound 1e300", ("air", "speed_of_sound_m_s"), 1e300),
+    ("gear x damping 1000x", ("landing_gear", "damping_x_N_s_per_m"), 4.0e7, "landing_gear.damping_x_N_s_per_m",
+     "<= 2e+06 N s/m for solver.step_s = 0.001 s"),
+    ("blade mass 1.6 g", ("blade", "mass_kg"), 0.0016, "rotor.stop_stiffness_N_m_per_rad",
+     "for solver.step_s = 0.001 s"),
+    ("wind 1e300 m/s", ("air", "wind_m_s"), [0.0, 1e300, 0.0], "air.wind_m_s[1]", "<= 150 m/s"),
+    ("gravity 6.7e7 m/s^2", ("air", "gravity_m_s2"), 6.7e7, "air.gravity_m_s2", "<= 100 m/s^2"),
+    ("wing mass 1e300 kg", ("wing", "mass_kg"), 1e300, "wing.mass_kg", "<= 100000 kg"),
+    ("wing cm offset 1e300 m", ("wing", "cm_offset_m"), [0.0, 0.0, 1e300], "wing.cm_offset_m[2]", "<= 1000 m"),
+    ("air density 5e16", ("air", "density_kg_m3"), 5e16, "air.density_kg_m3", "<= 10 kg/m^3"),
+    ("speed of sound 1e300", ("air", "speed_of_sound_m_s"), 1e300, "air.speed_of_sound_m_s", "<= 2000 m/s"),
 ]
 
 
@@ -68,31 +57,44 @@ def _gap_config(path, value):
     return aircraft_from_dict(a), scenario_from_dict(SCENARIO0)
 
 
-@pytest.mark.parametrize("name, path, value", GAPS, ids=[g[0] for g in GAPS])
-def test_known_gap_is_caught_by_the_health_check(name, path, value):
+def _unchecked(path, value):
+    """The default aircraft with one field replaced, bypassing validation (model_copy does not validate)."""
+    section, key = path
+    base = Aircraft()
+    part = getattr(base, section).model_copy(update={key: tuple(value) if isinstance(value, list) else value})
+    return base.model_copy(update={section: part}), scenario_from_dict(SCENARIO0)
+
+
+@pytest.mark.parametrize("name, path, value, field, limit", GAPS, ids=[g[0] for g in GAPS])
+def test_former_gap_is_refused(name, path, value, field, limit):
+    with pytest.raises(ConfigError) as info:
+        ac, sc = _gap_config(path, value)
+        check_compatible(ac, sc)
+    line = next((ln for ln in str(info.value).splitlines() if f"- {field} = " in ln), None)
+    assert line is not None and limit in line, str(info.value)
+
+
+@pytest.mark.parametrize("name, path, value, field, limit", GAPS, ids=[g[0] for g in GAPS])
+def test_former_gap_is_caught_by_the_health_check_when_config_is_bypassed(name, path, value, field, limit,
+                                                                          monkeypatch):
+    """Defence in depth: were config to let one of them through, the health check would stop the run."""
+    import tiltwing.model
     from tiltwing.health import Monitor
 
-    ac, sc = _gap_config(path, value)
-    check_compatible(ac, sc)
-    assert known_gap(ac, sc) is not None
+    monkeypatch.setattr(tiltwing.model, "check_compatible", lambda *a, **k: None)
+    ac, sc = _unchecked(path, value)
     sim = short_run(ac, sc)
     assert not finite_run(sim)
     assert Monitor(sim.params, sim.info, 0.01).check(sim, 0, sim.n_rec, sim.status) is not None
 
 
-@pytest.mark.xfail(strict=True, reason="config does not refuse it yet (docs/reliability.md, Known gaps)")
-@pytest.mark.parametrize("name, path, value", GAPS, ids=[g[0] for g in GAPS])
-def test_known_gap_should_be_refused(name, path, value):
-    with pytest.raises(ConfigError):
-        ac, sc = _gap_config(path, value)
-        check_compatible(ac, sc)
-
-
-def test_known_gap_through_the_cli(tmp_path, run_main):
-    """Today: exit 3 with the diagnostic (not a traceback, not silent non-finite results)."""
+def test_former_gap_through_the_cli(tmp_path, run_main):
+    """Refused before anything runs: exit 2, the field, the value and the limit for the step."""
     a = write(tmp_path / "a.toml", "[landing_gear]\ndamping_x_N_s_per_m = 4.0e7\n")
     s = write(tmp_path / "s.toml", "[solver]\nend_time_s = 1.0\n")
     rc, _, err = run_main("fly", "--aircraft", a, "--scenario", s, "--out", tmp_path / "o", "--quiet")
-    assert rc == 3 and "numerical failure at t = " in err and "(phase ground)" in err and "Traceback" not in err
-    assert "fastest growth: " in err
-    assert np.isfinite(float(err.split("at t = ")[1].split(" s")[0]))
+    assert rc == 2 and "Traceback" not in err, err
+    assert str(a) in err and str(s) in err
+    line = next(ln for ln in err.splitlines() if "landing_gear.damping_x_N_s_per_m" in ln)
+    assert "40000000.0" in line and "<= 2e+06 N s/m for solver.step_s = 0.001 s" in line
+    assert not (tmp_path / "o" / "results.nc").exists()

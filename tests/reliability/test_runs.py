@@ -9,7 +9,7 @@ import signal
 import numpy as np
 import pytest
 import xarray as xr
-from conftest import FAILING_AIRCRAFT, FAILING_SCENARIO, SLOW_FLIGHT, Running, cli, write
+from conftest import FAILING_AIRCRAFT, FAILING_SCENARIO, SLOW_FLIGHT, Running, cli, cli_unchecked, write
 
 from tiltwing.config import load_aircraft, load_scenario, scenario_from_dict
 from tiltwing.results import REASON_RUNNING
@@ -87,7 +87,9 @@ def test_sigkill_leaves_a_readable_file(tmp_path, reference_slow):
 def test_numerical_failure(tmp_path):
     a = write(tmp_path / "a.toml", FAILING_AIRCRAFT)
     s = write(tmp_path / "s.toml", FAILING_SCENARIO)
-    r = cli("fly", "--aircraft", a, "--scenario", s, "--out", tmp_path / "o", "--no-plots", "--quiet")
+    refused = cli("fly", "--aircraft", a, "--scenario", s, "--out", tmp_path / "refused", "--no-plots", "--quiet")
+    assert refused.returncode == 2 and "rotor.stop_stiffness_N_m_per_rad" in refused.stderr  # config refuses it
+    r = cli_unchecked("fly", "--aircraft", a, "--scenario", s, "--out", tmp_path / "o", "--no-plots", "--quiet")
     assert r.returncode == 3, r.stderr
     assert "Traceback" not in r.stderr
     m = re.search(r"numerical failure at t = (\d+\.\d+) s \(phase (\w+)\): (\S+): non-finite state", r.stderr)
@@ -179,7 +181,7 @@ def test_overwrite(tmp_path, run_main):
     assert int(load(out / "results.nc").attrs["complete"]) == 1
 
 
-def test_plot_a_partial_file(tmp_path, run_main):
+def test_plot_a_partial_file(tmp_path, run_main, unchecked_steps):
     """`tiltwing plot` draws a partial (failed) run, noting it is partial."""
     a = write(tmp_path / "a.toml", FAILING_AIRCRAFT)
     s = write(tmp_path / "s.toml", FAILING_SCENARIO)

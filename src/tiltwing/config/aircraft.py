@@ -14,7 +14,51 @@ from typing import Annotated, Literal, Optional
 
 from pydantic import AfterValidator, ValidationInfo, model_validator
 
-from ._common import DEG, ConfigModel, F, Float, Int, Mat3, Principal3, Str, Vec3, fail, si
+from ._common import (
+    DEG,
+    EACH_WIND,
+    MAX_AREA_M2,
+    MAX_DAMPING,
+    MAX_DENSITY_KG_M3,
+    MAX_GRAVITY_M_S2,
+    MAX_INERTIA_KG_M2,
+    MAX_LENGTH_M,
+    MAX_MASS_KG,
+    MAX_SPEED_OF_SOUND_M_S,
+    MAX_STIFFNESS,
+    WHY_AREA,
+    WHY_DAMPING,
+    WHY_DENSITY,
+    WHY_GRAVITY,
+    WHY_INERTIA,
+    WHY_LENGTH,
+    WHY_MASS,
+    WHY_SPEED_OF_SOUND,
+    WHY_STIFFNESS,
+    WHY_WIND,
+    ConfigModel,
+    F,
+    Float,
+    Int,
+    LengthVec3,
+    Mat3,
+    Principal3,
+    Str,
+    WindVec3,
+    fail,
+    si,
+)
+
+#: keyword arguments of F for each kind of bounded quantity (upper limit and its reason)
+_MASS = dict(le=MAX_MASS_KG, why=WHY_MASS)
+_LENGTH = dict(le=MAX_LENGTH_M, why=WHY_LENGTH)
+_AREA = dict(le=MAX_AREA_M2, why=WHY_AREA)
+_INERTIA = dict(le=MAX_INERTIA_KG_M2, why=WHY_INERTIA)
+_STIFFNESS = dict(le=MAX_STIFFNESS, why=WHY_STIFFNESS)
+_DAMPING = dict(le=MAX_DAMPING, why=WHY_DAMPING)
+#: the reference-table text of the element bounds of vectors and tensors
+_EACH_LENGTH = f"each within +-{MAX_LENGTH_M:g} m"
+_EACH_INERTIA = f"each element within +-{MAX_INERTIA_KG_M2:g} kg m^2"
 
 #: packaged airfoil tables, by the name an ``airfoil`` key may give instead of a path.
 #: "naca0012" is the Re = 5e6 table: the rotor at 0.75 R in hover runs at Re ~ 4e6, the wing in cruise ~ 9e6.
@@ -61,43 +105,48 @@ AirfoilName = Annotated[Str, AfterValidator(_resolve_airfoil)]
 class Air(ConfigModel):
     """Ambient air and gravity (ISA sea level)."""
 
-    density_kg_m3: Float = F(1.225, "air density rho; ISA sea level", "kg/m^3", gt=0)
-    speed_of_sound_m_s: Float = F(340.3, "speed of sound a; ISA sea level", "m/s", gt=0)
-    gravity_m_s2: Float = F(9.80665, "gravitational acceleration g (along -Z)", "m/s^2", ge=0)
-    wind_m_s: Vec3 = F((0.0, 0.0, 0.0), "steady wind velocity [X forward, Y left, Z up] in the inertial frame",
-                       "m/s")
+    density_kg_m3: Float = F(1.225, "air density rho; ISA sea level", "kg/m^3", gt=0, le=MAX_DENSITY_KG_M3,
+                             why=WHY_DENSITY)
+    speed_of_sound_m_s: Float = F(340.3, "speed of sound a; ISA sea level", "m/s", gt=0,
+                                  le=MAX_SPEED_OF_SOUND_M_S, why=WHY_SPEED_OF_SOUND)
+    gravity_m_s2: Float = F(9.80665, "gravitational acceleration g (along -Z)", "m/s^2", ge=0, le=MAX_GRAVITY_M_S2,
+                            why=WHY_GRAVITY)
+    wind_m_s: WindVec3 = F((0.0, 0.0, 0.0), "steady wind velocity [X forward, Y left, Z up] in the inertial frame",
+                           "m/s", why=WHY_WIND, why_min=WHY_WIND, check=EACH_WIND)
 
 
 class Fuselage(ConfigModel):
     """Fuselage body L: translates in X and Z only (no rotation)."""
 
     mass_kg: Float = F(1490.0, "fuselage mass: the rest of the 2000 kg total after wing, hub and blades", "kg",
-                       gt=0)
+                       gt=0, **_MASS)
     inertia_kg_m2: Mat3 = F(((1100.0, 0.0, 0.0), (0.0, 17000.0, 0.0), (0.0, 0.0, 17000.0)),
                             "inertia tensor about the fuselage centre of mass, fuselage frame (only "
                             "translations are free, so it does not enter the motion; still positive definite)",
-                            "kg m^2", check=INERTIA_CHECK)
+                            "kg m^2", why=WHY_INERTIA, check=f"{INERTIA_CHECK}, {_EACH_INERTIA}")
     flat_plate_area_x_m2: Float = F(1.0, "flat-plate drag area f for flow along X (D = rho/2 |V| V f)", "m^2",
-                                    ge=0)
-    flat_plate_area_z_m2: Float = F(4.0, "flat-plate drag area f for flow along Z", "m^2", ge=0)
+                                    ge=0, **_AREA)
+    flat_plate_area_z_m2: Float = F(4.0, "flat-plate drag area f for flow along Z", "m^2", ge=0, **_AREA)
 
 
 class Wing(ConfigModel):
     """Tilting wing H, pivoting about the fuselage's Y axis; carries the rotor shaft."""
 
-    mass_kg: Float = F(250.0, "wing mass (with the tilt mechanism)", "kg", gt=0)
+    mass_kg: Float = F(250.0, "wing mass (with the tilt mechanism)", "kg", gt=0, **_MASS)
     inertia_kg_m2: Mat3 = F(((1366.0, 0.0, 0.0), (0.0, 33.0, 0.0), (0.0, 0.0, 1334.0)),
                             "inertia tensor about the wing centre of mass in the wing frame", "kg m^2",
-                            check=INERTIA_CHECK)
-    pivot_height_m: Float = F(1.2, "height of the tilt pivot above the fuselage centre of mass", "m")
-    cm_offset_m: Vec3 = F((0.0, 0.0, 0.0), "wing centre of mass from the pivot, wing frame [x, y, z]", "m")
-    aero_centre_offset_m: Vec3 = F((0.0, 0.0, 0.125),
-                                   "wing aerodynamic centre (quarter chord) from the pivot, wing frame [x, y, z]",
-                                   "m")
-    area_m2: Float = F(10.0, "wing reference area S (= span x chord)", "m^2", gt=0,
+                            why=WHY_INERTIA, check=f"{INERTIA_CHECK}, {_EACH_INERTIA}")
+    pivot_height_m: Float = F(1.2, "height of the tilt pivot above the fuselage centre of mass", "m",
+                              ge=-MAX_LENGTH_M, why_min=WHY_LENGTH, **_LENGTH)
+    cm_offset_m: LengthVec3 = F((0.0, 0.0, 0.0), "wing centre of mass from the pivot, wing frame [x, y, z]", "m",
+                                why=WHY_LENGTH, why_min=WHY_LENGTH, check=_EACH_LENGTH)
+    aero_centre_offset_m: LengthVec3 = F((0.0, 0.0, 0.125),
+                                         "wing aerodynamic centre (quarter chord) from the pivot, wing frame "
+                                         "[x, y, z]", "m", why=WHY_LENGTH, why_min=WHY_LENGTH, check=_EACH_LENGTH)
+    area_m2: Float = F(10.0, "wing reference area S (= span x chord)", "m^2", gt=0, **_AREA,
                        check="= span_m x chord_m within 1 %")
-    span_m: Float = F(8.0, "wing span b", "m", gt=0)
-    chord_m: Float = F(1.25, "wing chord c", "m", gt=0)
+    span_m: Float = F(8.0, "wing span b", "m", gt=0, **_LENGTH)
+    chord_m: Float = F(1.25, "wing chord c", "m", gt=0, **_LENGTH)
     airfoil: AirfoilName = F("naca0012", "airfoil table: a packaged name (naca0012, naca0012_re2e6, "
                              "naca0012_re5e6) or a CSV path relative to the TOML file",
                              check="packaged name or existing file")
@@ -123,12 +172,12 @@ class Wing(ConfigModel):
 class Hub(ConfigModel):
     """Mast and hub (bodies F, C), turning about the shaft."""
 
-    mass_kg: Float = F(80.0, "hub + mast mass", "kg", gt=0)
-    polar_inertia_kg_m2: Float = F(20.0, "hub inertia about the shaft", "kg m^2", gt=0,
+    mass_kg: Float = F(80.0, "hub + mast mass", "kg", gt=0, **_MASS)
+    polar_inertia_kg_m2: Float = F(20.0, "hub inertia about the shaft", "kg m^2", gt=0, **_INERTIA,
                                    check="<= 2 x transverse_inertia_kg_m2")
     transverse_inertia_kg_m2: Float = F(10.0, "hub inertia about an axis normal to the shaft through its centre of "
-                                        "mass", "kg m^2", gt=0)
-    distance_from_pivot_m: Float = F(1.6, "hub centre from the tilt pivot along the shaft", "m", gt=0)
+                                        "mass", "kg m^2", gt=0, **_INERTIA)
+    distance_from_pivot_m: Float = F(1.6, "hub centre from the tilt pivot along the shaft", "m", gt=0, **_LENGTH)
 
     @model_validator(mode="after")
     def _check(self) -> Hub:
@@ -143,8 +192,8 @@ class Rotor(ConfigModel):
     """Rotor geometry, hinges, structural and aerodynamic model settings."""
 
     blades: Int = F(4, "number of blades", ge=2, le=12)
-    radius_m: Float = F(5.0, "tip radius R", "m", gt=0)
-    chord_m: Float = F(0.45, "blade chord c (rectangular blade)", "m", gt=0)
+    radius_m: Float = F(5.0, "tip radius R", "m", gt=0, **_LENGTH)
+    chord_m: Float = F(0.45, "blade chord c (rectangular blade)", "m", gt=0, **_LENGTH)
     root_cutout: Float = F(0.15, "root cut-out as a fraction of R (aerodynamic span from root_cutout*R to R)",
                            "fraction of R", ge=0, lt=1, check="root_cutout x radius_m > lag_hinge_m")
     twist_deg: Float = F(-10.0, "linear twist, root to tip: theta_tw(r) = twist (r/R - 0.75), collective at 0.75 R",
@@ -158,13 +207,16 @@ class Rotor(ConfigModel):
     gauss_points: Int = F(8, "Gauss-Legendre points over the aerodynamic span", ge=1, le=64)
     airfoil: AirfoilName = F("naca0012", "blade airfoil table: a packaged name or a CSV path relative to the "
                              "TOML file", check="packaged name or existing file")
-    lag_damper_N_m_s_per_rad: Float = F(2500.0, "lag damper at each lag hinge, M = -c zeta_dot", "N m s/rad", ge=0)
-    lag_spring_N_m_per_rad: Float = F(5.0e4, "lag spring at each lag hinge, M = -k zeta", "N m/rad", ge=0)
+    lag_damper_N_m_s_per_rad: Float = F(2500.0, "lag damper at each lag hinge, M = -c zeta_dot", "N m s/rad", ge=0,
+                                        **_DAMPING, check="<= I_zeta / solver.step_s")
+    lag_spring_N_m_per_rad: Float = F(5.0e4, "lag spring at each lag hinge, M = -k zeta", "N m/rad", ge=0,
+                                      **_STIFFNESS, check="<= I_zeta / solver.step_s^2")
     droop_stop_deg: Float = F(-2.0, "droop stop: one-sided spring below this flap angle", "deg", gt=-45, lt=0)
     up_stop_deg: Float = F(25.0, "up stop: one-sided spring above this flap angle", "deg", gt=0, lt=90)
-    stop_stiffness_N_m_per_rad: Float = F(3.0e7, "stiffness of the droop and up stops", "N m/rad", gt=0)
+    stop_stiffness_N_m_per_rad: Float = F(3.0e7, "stiffness of the droop and up stops", "N m/rad", gt=0,
+                                          **_STIFFNESS, check="<= I_beta / solver.step_s^2")
     stop_damping_N_m_s_per_rad: Float = F(1.0e5, "damping of the droop and up stops (while in contact)",
-                                          "N m s/rad", ge=0)
+                                          "N m s/rad", ge=0, **_DAMPING, check="<= I_beta / solver.step_s")
     apparent_mass: Literal["peters", "corrected"] = F("peters", "Pitt-Peters apparent mass M11: 'peters' = "
                                                       "8/(3 pi), 'corrected' = 128/(75 pi)")
     bl_time_constant_factor: Float = F(0.75, "factor on K_a T_I and K_q T_I of the Leishman-Nguyen impulsive "
@@ -237,27 +289,32 @@ class Rotor(ConfigModel):
 class Blade(ConfigModel):
     """Blade T (rigid, outboard of the lag hinge) and the two links between the hinges."""
 
-    mass_kg: Float = F(40.0, "blade mass, uniform from the lag hinge to the tip", "kg", gt=0)
+    mass_kg: Float = F(40.0, "blade mass, uniform from the lag hinge to the tip", "kg", gt=0, **_MASS)
     cm_radius_m: Optional[Float] = F(None, "blade centre of mass radius on the pitch axis (optional; default "
                                      "(lag_hinge_m + radius_m)/2, a uniform blade)", "m", gt=0,
                                      check="in (rotor.lag_hinge_m, rotor.radius_m)")
     inertia_kg_m2: Optional[Principal3] = F(None, "principal inertia [I_span, I_chord, I_normal] about the blade "
                                             "centre of mass, blade frame (optional; default a uniform slender "
                                             "rod from the lag hinge to the tip, see Aircraft.blade_inertia_kg_m2)",
-                                            "kg m^2", check="each > 0, I1 + I2 >= I3")
-    flap_link_mass_kg: Float = F(2.0, "flap link mass (between flap hinge and pitch bearing)", "kg", gt=0)
-    pitch_link_mass_kg: Float = F(3.0, "pitch link mass (between pitch bearing and lag hinge)", "kg", gt=0)
+                                            "kg m^2", why=WHY_INERTIA,
+                                            check=f"each > 0 and <= {MAX_INERTIA_KG_M2:g} kg m^2, I1 + I2 >= I3")
+    flap_link_mass_kg: Float = F(2.0, "flap link mass (between flap hinge and pitch bearing)", "kg", gt=0, **_MASS)
+    pitch_link_mass_kg: Float = F(3.0, "pitch link mass (between pitch bearing and lag hinge)", "kg", gt=0, **_MASS)
     link_inertia_kg_m2: Float = F(0.01, "inertia of each link about any axis through its centre (isotropic)",
-                                  "kg m^2", gt=0)
+                                  "kg m^2", gt=0, **_INERTIA)
 
 
 class LandingGear(ConfigModel):
     """One-sided spring-damper under the fuselage (Z), with a spring-damper in X while in contact (brakes)."""
 
-    stiffness_z_N_per_m: Float = F(8.0e5, "vertical stiffness", "N/m", gt=0)
-    damping_z_N_s_per_m: Float = F(4.0e4, "vertical damping", "N s/m", ge=0)
-    stiffness_x_N_per_m: Float = F(4.0e5, "horizontal stiffness while in contact", "N/m", gt=0)
-    damping_x_N_s_per_m: Float = F(4.0e4, "horizontal damping while in contact", "N s/m", ge=0)
+    stiffness_z_N_per_m: Float = F(8.0e5, "vertical stiffness", "N/m", gt=0, **_STIFFNESS,
+                                   check="<= total mass / solver.step_s^2")
+    damping_z_N_s_per_m: Float = F(4.0e4, "vertical damping", "N s/m", ge=0, **_DAMPING,
+                                   check="<= total mass / solver.step_s")
+    stiffness_x_N_per_m: Float = F(4.0e5, "horizontal stiffness while in contact", "N/m", gt=0, **_STIFFNESS,
+                                   check="<= total mass / solver.step_s^2")
+    damping_x_N_s_per_m: Float = F(4.0e4, "horizontal damping while in contact", "N s/m", ge=0, **_DAMPING,
+                                   check="<= total mass / solver.step_s")
 
 
 #: thickness/chord used for the small section terms of the default blade inertia (NACA 0012)

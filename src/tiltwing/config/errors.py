@@ -182,11 +182,11 @@ def _with_unit(limit: Any, info: FieldInfo | None, upper: bool) -> str:
     extra = (info.json_schema_extra or {}) if info is not None else {}
     unit = extra.get("unit", "") if isinstance(extra, dict) else ""
     text = extra.get("text", "") if isinstance(extra, dict) else ""
-    why = extra.get("why", "") if isinstance(extra, dict) else ""
+    why = (extra.get("why" if upper else "why_min", "") if isinstance(extra, dict) else "")
     out = f"{limit:g}" if isinstance(limit, float) else str(limit)
     if unit and unit not in ("-", "fraction of R"):
         out += f" {unit}"
-    if why and upper:
+    if why:
         out += f" ({why})"
     if text:
         out += f" -- {text}"

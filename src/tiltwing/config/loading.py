@@ -25,6 +25,18 @@ SCENARIO_FILE = "paper_flight.toml"
 #: needs beta_M = sqrt(1 - M^2) well above 0, and its airfoil constants stop at M = 0.7-0.8.
 MAX_TIP_MACH = 0.95
 
+#: largest step x rate accepted for a stiff structural mode: h omega of a spring (omega = sqrt(k / m_eff)) and
+#: h c / m_eff of a damper. Classical RK4 is stable up to h omega = 2.83 (undamped oscillator) and h c/m = 2.79
+#: (pure decay); 1 leaves room for the coupling with the aerodynamic, centrifugal and gyroscopic terms and still
+#: resolves the mode (6 steps a period). The reference aircraft at the default 1 ms step: 0.31 (flap stops).
+MAX_STEP_X_RATE = 1.0
+
+#: largest step x decay rate accepted for the impulsive aerodynamic states of the blade sections, h a / (k_tc c)
+#: (their fastest rate, at Mach -> 0). A pure decay whose rate is known exactly, so closer to the RK4 limit of
+#: 2.79 than MAX_STEP_X_RATE: the reference rotor with a raised speed of sound diverges at about 3. The reference
+#: aircraft at 1 ms: 1.0.
+MAX_STEP_X_AERO_RATE = 2.5
+
 
 def _data_dir() -> Path:
     return Path(str(resources.files("tiltwing") / "data"))
@@ -79,8 +91,14 @@ def key_lines(text: str) -> dict[tuple[str, ...], int]:
 
 
 def _read(path: str | Path, what: str) -> tuple[dict[str, Any], str, Path]:
-    p = Path(path).expanduser()
-    file = str(p)
+    try:
+        p = Path(path).expanduser()
+        file = str(p)
+    except (ValueError, RuntimeError) as e:  # e.g. no home directory for "~user"
+        file = repr(path)
+        raise ConfigError([Problem(file, "", f"not a usable file path ({e})", kind="file")], what) from None
+    if not file.isprintable():
+        file = repr(file)
     try:
         text = p.read_text(encoding="utf-8")
     except FileNotFoundError:
@@ -90,6 +108,9 @@ def _read(path: str | Path, what: str) -> tuple[dict[str, Any], str, Path]:
                           what) from None
     except OSError as e:
         raise ConfigError([Problem(file, "", f"cannot read the file ({e.strerror or e})", kind="file")],
+                          what) from None
+    except ValueError as e:  # e.g. a NUL byte in the path ("embedded null byte")
+        raise ConfigError([Problem(file, "", f"cannot read the file: not a valid path ({e})", kind="file")],
                           what) from None
     return _parse(text, file, what), text, p.resolve().parent
 
@@ -174,15 +195,59 @@ def effective_wind_m_s(aircraft: Aircraft, scenario: Scenario) -> tuple[float, f
     return w if w is not None else aircraft.air.wind_m_s
 
 
+#: the stiff springs and dampers check_compatible bounds against the step: (field path, unit, kind, symbol of the
+#: effective inertia, its unit, what it is, the Aircraft property giving it)
+_STIFF_MODES = (
+    ("rotor.stop_stiffness_N_m_per_rad", "N m/rad", "spring", "I_beta", "kg m^2",
+     "the flap inertia of links and blade about the flap hinge", "flap_inertia_kg_m2"),
+    ("rotor.stop_damping_N_m_s_per_rad", "N m s/rad", "damper", "I_beta", "kg m^2",
+     "the flap inertia of links and blade about the flap hinge", "flap_inertia_kg_m2"),
+    ("rotor.lag_spring_N_m_per_rad", "N m/rad", "spring", "I_zeta", "kg m^2",
+     "the blade inertia about the lag hinge", "lag_inertia_kg_m2"),
+    ("rotor.lag_damper_N_m_s_per_rad", "N m s/rad", "damper", "I_zeta", "kg m^2",
+     "the blade inertia about the lag hinge", "lag_inertia_kg_m2"),
+    ("landing_gear.stiffness_z_N_per_m", "N/m", "spring", "m", "kg", "the total mass", "total_mass_kg"),
+    ("landing_gear.damping_z_N_s_per_m", "N s/m", "damper", "m", "kg", "the total mass", "total_mass_kg"),
+    ("landing_gear.stiffness_x_N_per_m", "N/m", "spring", "m", "kg", "the total mass", "total_mass_kg"),
+    ("landing_gear.damping_x_N_s_per_m", "N s/m", "damper", "m", "kg", "the total mass", "total_mass_kg"),
+)
+
+
+def _field(model: BaseModel, path: str) -> Any:
+    for part in path.split("."):
+        model = getattr(model, part)
+    return model
+
+
+def step_rates(aircraft: Aircraft, scenario: Scenario) -> dict[str, float]:
+    """step x rate of each stiff mode check_compatible bounds: h omega of the springs, h c / m_eff of the
+    dampers (keys: the aircraft field paths; the gear only in free flight); unless in vacuum, h a / (k_tc c) of
+    the impulsive aerodynamic states (key "aero") and h gamma Omega / 8, the aerodynamic flap damping of a blade
+    at the spin-up rotor speed (key "flap_aero")."""
+    h = scenario.solver.step_s
+    out = {}
+    for path, _, kind, _, _, _, prop in _STIFF_MODES:
+        if path.startswith("landing_gear.") and scenario.rig.mode != "free":
+            continue  # fuselage clamped on the whirl tower: the gear never acts
+        v, m = _field(aircraft, path), getattr(aircraft, prop)
+        out[path] = h * math.sqrt(v / m) if kind == "spring" else h * v / m
+    if not scenario.rig.vacuum:
+        r = aircraft.rotor
+        out["aero"] = h * aircraft.air.speed_of_sound_m_s / (r.bl_time_constant_factor * r.chord_m)
+        out["flap_aero"] = h * aircraft.lock_number * scenario.spin_up.rotor_speed_rad_s / 8.0
+    return out
+
+
 def check_compatible(aircraft: Aircraft, scenario: Scenario, aircraft_source: str = "<aircraft>",
                      scenario_source: str = "<scenario>") -> None:
-    """Checks that need both files. Raises ConfigError listing every problem (problems are reported in the
-    scenario file, naming the aircraft value they conflict with)."""
+    """Checks that need both files. Raises ConfigError listing every problem. Problems are reported in the
+    scenario file, naming the aircraft value they conflict with, except the stiff springs and dampers against
+    the step (explicit RK4 stability), which are reported in the aircraft file, naming the step."""
     problems: list[Problem] = []
     r, w, rig = aircraft.rotor, aircraft.wing, scenario.rig
 
-    def add(path: str, value: Any, expected: str) -> None:
-        problems.append(Problem(scenario_source, path, expected, value, kind="compatibility"))
+    def add(path: str, value: Any, expected: str, file: str = scenario_source) -> None:
+        problems.append(Problem(file, path, expected, value, kind="compatibility"))
 
     n = r.blades
     for name in ("initial_flap_deg", "initial_lag_deg"):
@@ -214,5 +279,43 @@ def check_compatible(aircraft: Aircraft, scenario: Scenario, aircraft_source: st
             and scenario.controller.thrust_max_N <= aircraft.weight_N):
         add("controller.thrust_max_N", scenario.controller.thrust_max_N,
             f"> the weight {aircraft.weight_N:.0f} N ({aircraft_source}): the aircraft must be able to climb")
+
+    # explicit RK4 stability of the stiff modes at the chosen step
+    h = scenario.solver.step_s
+    rates = step_rates(aircraft, scenario)
+    step = f"for solver.step_s = {h:g} s ({scenario_source})"
+    for path, unit, kind, sym, m_unit, what, prop in _STIFF_MODES:
+        x = rates.get(path)
+        if x is None or x <= MAX_STEP_X_RATE:
+            continue
+        m = getattr(aircraft, prop)
+        if kind == "spring":
+            limit = MAX_STEP_X_RATE**2 * m / h**2
+            rule, got = f"step x omega <= {MAX_STEP_X_RATE:g}, omega = sqrt(k / {sym})", "step x omega"
+        else:
+            limit = MAX_STEP_X_RATE * m / h
+            rule, got = f"step x c / {sym} <= {MAX_STEP_X_RATE:g}", f"step x c / {sym}"
+        add(path, _field(aircraft, path),
+            f"<= {limit:.3g} {unit} {step} ({rule}; {sym} = {m:.4g} {m_unit}, {what} (Aircraft.{prop}); got "
+            f"{got} = {x:.3g}: the explicit RK4 step diverges beyond about 2.8); soften it, or take a shorter step",
+            file=aircraft_source)
+    x = rates.get("aero")
+    if x is not None and x > MAX_STEP_X_AERO_RATE:
+        a, c, k = aircraft.air.speed_of_sound_m_s, r.chord_m, r.bl_time_constant_factor
+        add("solver.step_s", h,
+            f"<= {MAX_STEP_X_AERO_RATE * k * c / a:.3g} s for the impulsive aerodynamic states of the blade "
+            f"sections with air.speed_of_sound_m_s = {a:g} m/s, rotor.chord_m = {c:g} m, "
+            f"rotor.bl_time_constant_factor = {k:g} ({aircraft_source}) (step x a / (k_tc c) <= "
+            f"{MAX_STEP_X_AERO_RATE:g}; got {x:.3g}: the explicit RK4 step diverges beyond about 2.8)")
+    x = rates.get("flap_aero")
+    if x is not None and x > MAX_STEP_X_RATE:
+        omega, gamma = scenario.spin_up.rotor_speed_rad_s, aircraft.lock_number
+        add("solver.step_s", h,
+            f"<= {MAX_STEP_X_RATE * 8.0 / (gamma * omega):.3g} s for the aerodynamic flap damping of the blades, "
+            f"gamma Omega / 8 = {gamma * omega / 8.0:.4g} 1/s with spin_up.rotor_speed_rad_s = {omega:g} rad/s and "
+            f"the Lock number gamma = rho a c R^4 / I_beta = {gamma:.4g} (air.density_kg_m3 = "
+            f"{aircraft.air.density_kg_m3:g} kg/m^3, I_beta = {aircraft.flap_inertia_kg_m2:.4g} kg m^2 in "
+            f"{aircraft_source}) (step x gamma Omega / 8 <= {MAX_STEP_X_RATE:g}; got {x:.3g}: the explicit RK4 "
+            "step diverges beyond about 2.8)")
     if problems:
         raise ConfigError(problems, "aircraft and scenario combination")

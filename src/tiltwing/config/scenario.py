@@ -6,11 +6,32 @@ from typing import Annotated, Literal, Optional
 
 from pydantic import BeforeValidator, model_validator
 
-from ._common import DEG, FT, G0, KT, Bool, ConfigModel, F, Float, Vec3, ascending, fail, length_check, si
+from ._common import (
+    DEG,
+    EACH_WIND,
+    FT,
+    G0,
+    KT,
+    WHY_WIND,
+    Bool,
+    ConfigModel,
+    F,
+    Float,
+    WindVec3,
+    ascending,
+    fail,
+    length_check,
+    si,
+)
 
 #: largest integrator step the model allows, s. The rotor period at 40 rad/s is 157 ms (2 ms = 80 steps a
 #: revolution) and the impulsive unsteady-aerodynamic states have a time constant of about 1 ms.
 MAX_STEP_S = 2.0e-3
+
+#: shortest integrator step, s: 1000 x finer than the default, already 3e7 steps for the paper's 30 s flight
+#: (hours of wall time); much shorter steps lose the time's precision (t + h rounds to t) and overflow the step
+#: count (the property test found an OverflowError at 1.6e-28 s).
+MIN_STEP_S = 1.0e-6
 
 #: blade loading C_T/sigma of the default thrust limit (reference-aircraft.md: about 2.4 x the weight)
 DEFAULT_CT_OVER_SIGMA_MAX = 0.16
@@ -25,9 +46,11 @@ SchedulePoint = Annotated[tuple[Float, Float], BeforeValidator(length_check(2, "
 class Solver(ConfigModel):
     """Time integration and recording."""
 
-    step_s: Float = F(0.001, "integrator step (RK4); 1 ms is 157 steps a revolution at 40 rad/s", "s", gt=0,
-                      le=MAX_STEP_S, why="MAX_STEP_S: the impulsive aerodynamic states have a ~1 ms time "
-                      "constant")
+    step_s: Float = F(0.001, "integrator step (RK4); 1 ms is 157 steps a revolution at 40 rad/s", "s",
+                      ge=MIN_STEP_S, le=MAX_STEP_S, why="MAX_STEP_S: the impulsive aerodynamic states have a ~1 ms "
+                      "time constant", why_min="MIN_STEP_S: 3e7 steps for a 30 s flight already; shorter steps lose "
+                      "the precision of the time", check="stiff springs, dampers and aerodynamic states resolved "
+                      "(check_compatible)")
     output_step_s: Float = F(0.01, "recording interval; an integer multiple of step_s", "s", gt=0,
                              check=">= step_s, integer multiple of step_s, <= end_time_s")
     end_time_s: Float = F(30.0, "simulated time (the end of the cruise phase)", "s", gt=0, check="<= cruise.end_s")
@@ -207,8 +230,9 @@ class Rig(ConfigModel):
 
     mode: Literal["free", "whirl_tower"] = F("free", "'free' flight, or 'whirl_tower': fuselage and wing clamped")
     vacuum: Bool = F(False, "no aerodynamic loads at all (structural and inertial checks)")
-    wind_m_s: Optional[Vec3] = F(
-        None, "wind [X, Y, Z] replacing air.wind_m_s when given (optional)", "m/s")
+    wind_m_s: Optional[WindVec3] = F(
+        None, "wind [X, Y, Z] replacing air.wind_m_s when given (optional)", "m/s", why=WHY_WIND, why_min=WHY_WIND,
+        check=EACH_WIND)
     collective: Literal["controller", "fixed", "scheduled"] = F(
         "controller", "collective source: the flight 'controller', a 'fixed' value, or the 'scheduled' table")
     fixed_collective_deg: Float = F(0.0, "collective when collective = 'fixed'", "deg", ge=-90, le=90)
