@@ -30,14 +30,7 @@ from tiltwing.multibody import kernels as K  # noqa: E402
 from tiltwing.multibody.tiltwing_tree import theta_index  # noqa: E402
 
 
-@njit(cache=True)
-def _loop_ours(tree, d, q, qd, f, n, g, qj, driven, gamma, qdd, lam, reps):
-    for _ in range(reps):
-        K.forward_kinematics(tree, q, qd, d)
-        K.velocity_product_accelerations(tree, qd, d)
-        K.generalized_mass_matrix(tree, d)
-        K.generalized_forces(tree, d, f, n, g, qj)
-        K.driven_solve(d, driven, gamma, qdd, lam)
+from bench_multibody import _loop as _loop_ours  # noqa: E402  (the same timed loop as the Pinocchio benchmark)
 
 
 @njit(cache=True)

@@ -19,6 +19,7 @@ SCRIPTS = [
 
 if __name__ == "__main__":
     sys.path.insert(0, str(HERE.parent / "tests" / "multibody"))
+    sys.path.insert(0, str(HERE))
     for title, script, argv in SCRIPTS:
         print(f"\n## {title}  ({script})\n", flush=True)
         sys.argv = [script] + argv

@@ -220,21 +220,11 @@ def section_state_coefficients(U_T, U_P, pitch_rate, chord, a_sound, bl_table, t
 @numba.njit(cache=True, _nrt=False)
 def effective_angle(U_T, U_P, pitch_rate, chord, a_sound, x, bl_table, blend_hi):
     """alpha_E = A0 (a_in + r_in c/(2V)) + beta^2 (A1 b1 xi1 + A2 b2 xi2)  (rad; 0 when V <= V_EPS)."""
-    V2 = U_T * U_T + U_P * U_P
-    if not (V2 > V_EPS * V_EPS):
+    if not (U_T * U_T + U_P * U_P > V_EPS * V_EPS):
         return 0.0
-    V = math.sqrt(V2)
-    alpha = math.atan2(U_P, U_T)
-    M = V / a_sound
-    if M > M_MAX:
-        M = M_MAX
-    i, t = bl_bracket(M, bl_table)
-    A1 = _mach_interp(bl_table, i, t, COL_A1)
-    b1 = _mach_interp(bl_table, i, t, COL_B1)
-    A2 = _mach_interp(bl_table, i, t, COL_A2)
-    b2 = _mach_interp(bl_table, i, t, COL_B2)
-    a_in, r_in, tau = attached_range_input(alpha, pitch_rate, blend_hi)
-    return (1.0 - A1 - A2) * (a_in + r_in * chord / (2.0 * V)) + (1.0 - M * M) * (A1 * b1 * x[0] + A2 * b2 * x[1])
+    (V, inv_V, alpha, M, beta2, beta, i, t, A1, b1, A2, b2, a_in, r_in, wf, wh, l1, l2, l3, l4, g12,
+     inv_c) = _state_equation(U_T, U_P, pitch_rate, chord, a_sound, bl_table, 1.0, 0.0, blend_hi)
+    return (1.0 - A1 - A2) * (a_in + 0.5 * r_in * chord * inv_V) + beta2 * (A1 * b1 * x[0] + A2 * b2 * x[1])
 
 
 @numba.njit(cache=True, _nrt=False)

@@ -144,6 +144,20 @@ class AirfoilTable:
 
 
 @numba.njit(cache=True, _nrt=False)
+def _bisect(grid, x):
+    """Index lo with grid[lo] <= x < grid[lo + 1], for grid[0] <= x < grid[-1] (ascending grid)."""
+    lo = 0
+    hi = grid.shape[0] - 1
+    while hi - lo > 1:
+        mid = (lo + hi) >> 1
+        if grid[mid] <= x:
+            lo = mid
+        else:
+            hi = mid
+    return lo
+
+
+@numba.njit(cache=True, _nrt=False)
 def table_lookup(alpha, mach, tab_alpha, tab_mach, tab_cl, tab_cd, tab_cm):
     """(cl, cd, cm) at (alpha rad, Mach): periodic linear interpolation in alpha, linear in Mach (clamped)."""
     na = tab_alpha.shape[0]
@@ -165,14 +179,7 @@ def table_lookup(alpha, mach, tab_alpha, tab_mach, tab_cl, tab_cd, tab_cm):
         else:
             ta = 0.0
     else:
-        lo = 0
-        hi = na - 1
-        while hi - lo > 1:
-            mid = (lo + hi) >> 1
-            if tab_alpha[mid] <= aw:
-                lo = mid
-            else:
-                hi = mid
+        lo = _bisect(tab_alpha, aw)
         i0 = lo
         i1 = lo + 1
         ta = (aw - tab_alpha[lo]) / (tab_alpha[lo + 1] - tab_alpha[lo])
@@ -186,14 +193,7 @@ def table_lookup(alpha, mach, tab_alpha, tab_mach, tab_cl, tab_cd, tab_cm):
         m1 = nm - 1
         tm = 0.0
     else:
-        lo = 0
-        hi = nm - 1
-        while hi - lo > 1:
-            mid = (lo + hi) >> 1
-            if tab_mach[mid] <= mach:
-                lo = mid
-            else:
-                hi = mid
+        lo = _bisect(tab_mach, mach)
         m0 = lo
         m1 = lo + 1
         tm = (mach - tab_mach[lo]) / (tab_mach[lo + 1] - tab_mach[lo])
