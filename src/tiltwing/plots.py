@@ -117,12 +117,53 @@ def figure_dashboard(ds, path: Path):
     plt.close(fig)
 
 
+def figure_disk_alpha(ds, path: Path, times=(11.0, 20.0, None)):
+    """Section angle of attack over the rotor disk, one revolution of every blade around each chosen time
+    (None: the last revolution of the run), seen from above the shaft, azimuth 0 aft."""
+    plt = _plt()
+    t = ds.time.values
+    omega = ds.rotor_speed.values
+    times = [x for x in times if x is None or t[0] <= x <= t[-1]]
+    fig, axs = plt.subplots(1, len(times), subplot_kw=dict(projection="polar"), figsize=(5.5 * len(times), 5.0))
+    axs = np.atleast_1d(axs)
+    r = ds.section.values
+    nb = ds.sizes["blade"]
+    mesh = None
+    for ax, tc in zip(axs, times):
+        tc = t[-1] if tc is None else tc
+        w = float(np.interp(tc, t, omega))
+        if w < 1.0:
+            ax.set_title(f"t = {tc:.1f} s: rotor stopped")
+            continue
+        m = (t >= tc - 2 * np.pi / w) & (t <= tc)
+        psi = ds.azimuth.values[m]
+        a = ds.section_alpha.values[m]  # (time, blade, section)
+        az = np.concatenate([(psi + 2 * np.pi * k / nb) % (2 * np.pi) for k in range(nb)])
+        al = np.concatenate([a[:, k, :] for k in range(nb)])
+        order = np.argsort(az)
+        az, al = az[order], al[order]
+        az = np.concatenate([az, az[:1] + 2 * np.pi])  # close the disk at psi = 0
+        al = np.concatenate([al, al[:1]])
+        mesh = ax.pcolormesh(az, r, al.T, shading="nearest", cmap="RdBu_r", vmin=-20, vmax=20)
+        ax.tick_params(labelsize=8)
+        ax.set_theta_zero_location("S")  # azimuth 0 points aft (down the page)
+        ax.set_rlim(0, r[-1] * 1.02)
+        ax.set_title(f"t = {tc:.1f} s, {float(np.interp(tc, t, ds.speed_kt.values)):.0f} kt, "
+                     f"tilt {float(np.interp(tc, t, ds.tilt.values)):.0f} deg", fontsize=10)
+    if mesh is not None:
+        fig.colorbar(mesh, ax=list(axs), label="section angle of attack (deg)", shrink=0.8)
+    fig.suptitle("Angle of attack over the disk (one revolution; rotation counter-clockwise seen from above)")
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def write_figures(ds, out_dir: Path) -> list[Path]:
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     made = []
     for name, fn in [("fig4_flight_path.png", figure_flight_path), ("fig5_thrust.png", figure_thrust),
-                     ("fig6_flap.png", figure_flap), ("dashboard.png", figure_dashboard)]:
+                     ("fig6_flap.png", figure_flap), ("dashboard.png", figure_dashboard),
+                     ("disk_alpha.png", figure_disk_alpha)]:
         fn(ds, out_dir / name)
         made.append(out_dir / name)
     return made

@@ -43,3 +43,14 @@ def test_netcdf_and_csv_round_trip(tmp_path):
     assert "thrust [N]" in header and "flap_0 [deg]" in header
     data = np.loadtxt(tmp_path / "r.csv", delimiter=",", skiprows=1)
     assert np.allclose(data[:, header.index("thrust [N]")], ds.thrust.values)
+
+
+def test_figures_are_drawn(tmp_path):
+    from tiltwing.plots import write_figures
+
+    ds = simulate(load_aircraft(), scenario_from_dict({"solver": {"end_time_s": 7.0}}))
+    made = write_figures(ds, tmp_path)
+    names = sorted(p.name for p in made)
+    assert names == ["dashboard.png", "disk_alpha.png", "fig4_flight_path.png", "fig5_thrust.png", "fig6_flap.png"]
+    for p in made:
+        assert p.stat().st_size > 10_000  # a drawn figure, not an empty canvas
