@@ -9,7 +9,7 @@ import time
 import numpy as np
 
 from tiltwing.config import load_aircraft, scenario_from_dict
-from tiltwing.simulate import simulate
+from tiltwing.timeloop import simulate
 
 
 def run(steps=(0.002, 0.001, 0.0005)):

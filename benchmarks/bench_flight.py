@@ -19,7 +19,7 @@ CHILD = r"""
 import json, resource, time
 t0 = time.perf_counter()
 from tiltwing.config import load_aircraft, load_scenario
-from tiltwing.simulate import run_records
+from tiltwing.timeloop import run_records
 t1 = time.perf_counter()
 rec = run_records(load_aircraft(), load_scenario())
 t2 = time.perf_counter()

@@ -16,7 +16,7 @@ from tiltwing.control.collective import collective_accel
 from tiltwing.control.guidance import thrust_command
 from tiltwing.inflow.pitt_peters import inflow_rate
 from tiltwing.multibody import kernels as mb
-from tiltwing.simulate import Simulation
+from tiltwing.timeloop import Simulation
 
 
 @njit(cache=True)

@@ -12,7 +12,7 @@ import time
 import numpy as np
 
 from tiltwing.config import aircraft_from_dict, scenario_from_dict
-from tiltwing.simulate import Simulation
+from tiltwing.timeloop import Simulation
 
 BLADES = [2, 3, 4, 6, 8]
 POINTS = [4, 8, 16, 32]

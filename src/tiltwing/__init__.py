@@ -7,7 +7,7 @@ Python API::
     scenario = tiltwing.load_scenario()            # the paper's Table 1
     ds = tiltwing.simulate(aircraft, scenario)     # xarray Dataset, units on every variable
 
-Importing the package compiles nothing; the Numba kernels compile (or load from the on-disk cache) on
+Importing the package compiles nothing (it imports Numba); the kernels compile (or load from the on-disk cache) on
 first use.
 """
 
@@ -21,16 +21,13 @@ __version__ = "0.1.0"
 __all__ = ["simulate", "load_aircraft", "load_scenario", "aircraft_from_dict", "scenario_from_dict",
            "write_figures", "__version__"]
 
+from .config import aircraft_from_dict, load_aircraft, load_scenario, scenario_from_dict  # noqa: E402
 
-def __getattr__(name):  # lazy: keep `import tiltwing` light
-    if name == "simulate":
-        from .simulate import simulate
+# the time loop lives in tiltwing.timeloop; its simulate() is the package API
+from .timeloop import simulate  # noqa: E402
 
-        return simulate
-    if name in ("load_aircraft", "load_scenario", "aircraft_from_dict", "scenario_from_dict"):
-        from . import config
 
-        return getattr(config, name)
+def __getattr__(name):  # lazy: matplotlib only when figures are asked for
     if name == "write_figures":
         from .plots import write_figures
 

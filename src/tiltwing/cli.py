@@ -256,7 +256,7 @@ def _fly(args, guard: SignalGuard) -> int:
     from .config import ConfigError
     from .health import Monitor, fly
     from .results import ResultsWriter
-    from .simulate import Simulation, run_attributes
+    from .timeloop import Simulation, run_attributes
 
     progress = None if args.quiet else Progress(scenario.solver.end_time_s)
 

@@ -93,7 +93,7 @@ def phase_name(code: float) -> str:
 
 
 def state_names(info) -> list[str]:
-    """A readable name for every component of the state vector y (layout of simulate.py)."""
+    """A readable name for every component of the state vector y (layout of timeloop.py)."""
     q = list(info.coordinates)
     names = q + [f"{c}_dot" for c in q]
     for k in range(info.n_blades):
@@ -170,7 +170,7 @@ class Monitor:
         """Re-run from the last record, one step at a time, to the step where the state went non-finite.
         Returns (last finite state, its time, steps) or None. Diagnosis only: not part of the results."""
         from .assembly import make_work
-        from .simulate import advance
+        from .timeloop import advance
 
         if sim.n_rec == 0:
             return None
@@ -396,13 +396,13 @@ def preflight(aircraft, scenario, scenario_source: str = "<scenario>") -> None:
 
 def chunk_steps(sim, chunk_s: float = 1.0) -> int:
     """Steps in a chunk of about chunk_s simulated seconds, a multiple of the output step: the same formula
-    as simulate.run_records, so that equal chunk_s give equal results bit for bit."""
+    as timeloop.run_records, so that equal chunk_s give equal results bit for bit."""
     return max(sim.rec_every, int(round(chunk_s / sim.h)) // sim.rec_every * sim.rec_every)
 
 
 def records(sim, i0: int, i1: int):
     """Records [i0, i1) of a Simulation (copies)."""
-    from .simulate import Records
+    from .timeloop import Records
 
     return Records(t=sim.rec_t[i0:i1].copy(), y=sim.rec_y[i0:i1].copy(), diag=sim.rec_diag[i0:i1].copy(),
                    sec=sim.rec_sec[i0:i1].copy(), info=sim.info,
@@ -413,7 +413,7 @@ def warm_up(sim) -> None:
     """Compile (or load from the on-disk cache) the kernels without advancing the run: a zero-step
     ``advance`` and a ``_record`` into the next record slot, which the first chunk overwrites. Done before
     the loop so that an interrupt during the compilation is not deferred by a critical section."""
-    from .simulate import _record, advance
+    from .timeloop import _record, advance
 
     advance(sim.params, sim.work, sim.y, sim.h, 0, sim.rec_every, sim.step, sim.rec_t, sim.rec_y,
             sim.rec_diag, sim.rec_sec, sim.n_rec)
@@ -427,14 +427,14 @@ def fly(sim, chunk_s: float = 1.0, progress=None, monitor: Monitor | None = None
     """Fly a Simulation to its end time in chunks; after each chunk check its health and hand the new
     records to ``sink``. Returns the Failure that stopped it, or None.
 
-    The chunks and the calls of the compiled kernels are those of simulate.run_records for the same chunk_s,
+    The chunks and the calls of the compiled kernels are those of timeloop.run_records for the same chunk_s,
     so the records are the same bit for bit. After every chunk: ``monitor.check(sim, i0, i1, status)``;
     ``sink(records)`` with the records [i0, i1) (up to and including a failing record); ``progress(sim)``.
     ``guard.critical()`` (optional context manager) wraps each chunk -- advance, checks, writing -- so that
     a signal handler can defer an interrupt to the chunk boundary and the file is never half-written.
     Without a monitor a non-finite state stops the run silently (as run_records).
     """
-    from .simulate import STATUS_OK
+    from .timeloop import STATUS_OK
 
     critical = guard.critical if guard is not None else contextlib.nullcontext
     chunk = chunk_steps(sim, chunk_s)

@@ -142,7 +142,7 @@ class ResultsWriter:
         import h5netcdf
         import h5py
 
-        from .simulate import Records
+        from .timeloop import Records
 
         self.path = Path(path)
         self._h5 = h5py.File(self.path, "w" if overwrite else "x", track_order=True)
@@ -287,7 +287,7 @@ This table is generated: `.venv/bin/python -m tiltwing.results docs/outputs.md`.
 
 def write_outputs_doc(path) -> None:
     from .config import load_aircraft, scenario_from_dict
-    from .simulate import simulate
+    from .timeloop import simulate
 
     ds = simulate(load_aircraft(), scenario_from_dict({"solver": {"end_time_s": 0.02}}))
     Path(path).write_text(OUTPUTS_HEADER + output_table_markdown(ds) + "\n")

@@ -10,7 +10,7 @@ CHILD = r"""
 import json
 from numba.core.runtime import rtsys
 from tiltwing.config import load_aircraft, load_scenario
-from tiltwing.simulate import Simulation
+from tiltwing.timeloop import Simulation
 sim = Simulation(load_aircraft(), load_scenario())
 sim.run_chunk(7000)  # rotor at speed, controller on
 counts = []

@@ -8,7 +8,7 @@ import xarray as xr
 
 from tiltwing.config import load_aircraft, scenario_from_dict
 from tiltwing.results import OUTPUTS_HEADER, output_table_markdown, write_csv, write_netcdf
-from tiltwing.simulate import simulate
+from tiltwing.timeloop import simulate
 
 DOC = Path(__file__).resolve().parents[2] / "docs" / "outputs.md"
 

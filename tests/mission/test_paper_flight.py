@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from tiltwing.config import load_aircraft, load_scenario, scenario_from_dict
-from tiltwing.simulate import simulate
+from tiltwing.timeloop import simulate
 
 FT = 0.3048
 

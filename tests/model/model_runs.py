@@ -8,7 +8,7 @@ import math
 import numpy as np
 
 from tiltwing.config import Scenario, load_aircraft, scenario_from_dict
-from tiltwing.simulate import run_records
+from tiltwing.timeloop import run_records
 
 OMEGA = 40.0  # rad/s, the paper's rotor speed
 STEP_S = Scenario().solver.step_s  # the project's default integrator step (1 ms at the time of writing)

@@ -12,7 +12,7 @@ from model_runs import ground_scenario
 from tiltwing.assembly import D
 from tiltwing.config import aircraft_from_dict, scenario_from_dict
 from tiltwing.model import blade_weight_moment
-from tiltwing.simulate import Simulation, run_records
+from tiltwing.timeloop import Simulation, run_records
 
 LAG_BOUND_DEG = 10.0  # the reference aircraft's design bound for the spin-up lag angle (measured 5.9 deg)
 

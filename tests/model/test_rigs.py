@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from tiltwing.config import scenario_from_dict
-from tiltwing.simulate import run_records
+from tiltwing.timeloop import run_records
 
 # every phase early, so that the tilt schedule runs within a 2.5 s run (conversion 1-3 s, 75 deg at 2 s)
 EARLY = {

@@ -64,7 +64,7 @@ def test_aero_states_are_blade_major(aircraft):
     2 K + 4 (n_p k + j) + s, as the table says."""
     import numpy as np
 
-    from tiltwing.simulate import Simulation
+    from tiltwing.timeloop import Simulation
 
     sim = Simulation(aircraft, load_scenario())
     s = sim.info.slices["aero"]

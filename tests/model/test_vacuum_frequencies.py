@@ -21,7 +21,7 @@ import pytest
 
 from model_runs import OMEGA, STEP_S, zero_crossing_period
 from tiltwing.config import aircraft_from_dict, scenario_from_dict
-from tiltwing.simulate import run_records
+from tiltwing.timeloop import run_records
 
 FLAP0 = [1.0, 0.4, 0.7, 1.0]  # deg, per blade
 LAG0 = [2.0, 1.0, 1.5, 0.5]  # deg, per blade

@@ -139,7 +139,7 @@ def accept_or_refuse(a: dict, s: dict):
 def short_run(ac, sc):
     """Build the model and fly min(SHORT_RUN_S, end time) (at most MAX_STEPS steps); return the Simulation."""
     from tiltwing.model import build_model
-    from tiltwing.simulate import Simulation
+    from tiltwing.timeloop import Simulation
 
     build_model(ac, sc)
     sim = Simulation(ac, sc)

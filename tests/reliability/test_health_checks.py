@@ -10,7 +10,7 @@ import pytest
 from tiltwing.assembly import D
 from tiltwing.config import aircraft_from_dict, load_aircraft, load_scenario, scenario_from_dict
 from tiltwing.health import Limits, Monitor, fly
-from tiltwing.simulate import Simulation
+from tiltwing.timeloop import Simulation
 
 
 def _scenario(**solver):

@@ -13,7 +13,7 @@ from conftest import FAILING_AIRCRAFT, FAILING_SCENARIO, SLOW_FLIGHT, Running, c
 
 from tiltwing.config import load_aircraft, load_scenario, scenario_from_dict
 from tiltwing.results import REASON_RUNNING
-from tiltwing.simulate import simulate
+from tiltwing.timeloop import simulate
 
 RECORDS_PER_CHUNK = 100  # 1 s chunks, 0.01 s output step
 
