@@ -35,7 +35,7 @@ def dataset_rows(rec) -> list[tuple]:
     Every row is computed record by record (no variable mixes times), so the rows of a run's records taken
     chunk by chunk are the rows of the whole run: ResultsWriter relies on it."""
     info = rec.info
-    nq, nb = info.n_q, info.n_blades
+    nb = info.n_blades
     s = info.slices
     q, qd = rec.y[:, s["q"]], rec.y[:, s["qdot"]]
     g = rec.diag

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import numpy as np
-import pytest
 
 from tiltwing.config import scenario_from_dict
 from tiltwing.timeloop import run_records

@@ -79,7 +79,6 @@ def blade_element_loads(R_blades, p_cm, v_cm, w_blade, v_air, pt_r, pt_twist, pt
         Wx = v_air[0] - v_cm[b, 0]
         Wy = v_air[1] - v_cm[b, 1]
         Wz = v_air[2] - v_cm[b, 2]
-        W1 = R00 * Wx + R10 * Wy + R20 * Wz
         W2 = R01 * Wx + R11 * Wy + R21 * Wz
         W3 = R02 * Wx + R12 * Wy + R22 * Wz
         # angular velocity in the blade frame: v_j = v + w x (R r) = R (R^T v + w_b x r)
@@ -96,8 +95,7 @@ def blade_element_loads(R_blades, p_cm, v_cm, w_blade, v_air, pt_r, pt_twist, pt
             r1 = pt_r[j, 0]
             r2 = pt_r[j, 1]
             r3 = pt_r[j, 2]
-            # W_b at the point = W_b(CM) - w_b x r
-            Wp1 = W1 - (wb2 * r3 - wb3 * r2)
+            # W_b at the point = W_b(CM) - w_b x r (the spanwise component 1 is dropped: physics.md 3.2)
             Wp2 = W2 - (wb3 * r1 - wb1 * r3)
             Wp3 = W3 - (wb1 * r2 - wb2 * r1)
             ct = math.cos(pt_twist[j])
