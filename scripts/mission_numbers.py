@@ -30,6 +30,15 @@ def first(t, mask):
     return float(t[np.argmax(mask)]) if np.any(mask) else None
 
 
+def solidity(ds):
+    """Rotor solidity of the aircraft the results file says was flown."""
+    import tomllib
+
+    from tiltwing import aircraft_from_dict
+
+    return aircraft_from_dict(tomllib.loads(ds.attrs["aircraft_toml"])).solidity
+
+
 def rev_period(ds, t0):
     return 2 * np.pi / at(ds, "rotor_speed", t0)
 
@@ -127,7 +136,9 @@ def flight_numbers(ds):
           f"{1 + acc[c].max() / G:.2f} .. {1 + acc[c].min() / G:.2f} for a point mass); peak climb rate "
           f"{ds.w.values.max():.1f} m/s")
     hv = (t >= 11.0) & (t <= 12.0)
-    print(f"- hover 11-12 s: mean thrust {T[hv].mean() / 1e3:.1f} kN ({T[hv].mean() / W:.3f} W)")
+    sigma = solidity(ds)
+    print(f"- hover 11-12 s: mean thrust {T[hv].mean() / 1e3:.1f} kN ({T[hv].mean() / W:.3f} W), C_T/sigma "
+          f"{ds.CT.values[hv].mean() / sigma:.3f} (sigma = {sigma:.4f})")
     print("- conversion, thrust averaged over one revolution centred at t:\n")
     print("| t (s) | tilt (deg) | speed (kt) | T/W | wing Z force / W | wing alpha (deg) | collective (deg) |")
     print("|---|---|---|---|---|---|---|")
@@ -143,6 +154,10 @@ def flight_numbers(ds):
     print(f"- conversion minimum: {T[j] / 1e3:.1f} kN at {t[j]:.2f} s, tilt {tilt[j]:.1f} deg, wing alpha "
           f"{ds.wing_alpha.values[j]:.1f} deg; thrust below 0.1 W from {t[low].min():.2f} to {t[low].max():.2f} s "
           f"(tilt {tilt[low].min():.1f}-{tilt[low].max():.1f} deg)")
+    d = (t >= t[j] - 0.5) & (t <= t[j] + 0.5)
+    k = int(np.argmin(np.where(d, tc, np.inf)))
+    print(f"- thrust command within 0.5 s of that minimum: lowest {tc[k] / 1e3:.1f} kN at {t[k]:.2f} s; wing Z force "
+          f"{wing_z[j] / W:.2f} W at the thrust minimum; speed-law weight there {ds.speed_law_weight.values[j]:.2f}")
     fall = conv & (t <= t[j]) & (t >= t[j] - 1.0) & (T > W)
     if np.any(fall):
         k = np.where(fall)[0][-1]
