@@ -92,6 +92,7 @@ def flight_numbers(ds):
     print(f"- tilt reaches 75 deg at {t75:.2f} s; tilt at 26 s {at(ds, 'tilt', 26.0):.3f} deg; peak tilt rate "
           f"12-21 s {ds.tilt_rate.values[(t > 12) & (t < 21)].max():.2f} deg/s; rate at 23.5 s "
           f"{at(ds, 'tilt_rate', 23.5):.2f} deg/s (mean 22-25 s {ds.tilt_rate.values[(t >= 22) & (t <= 25)].mean():.2f})")
+    print(f"- tilt reaches 79 deg (the end of the blend to the speed law) at {first(t, tilt >= 79.0):.2f} s")
     hold = (t >= 12.0) & (t <= t75)
     print(f"- altitude hold, 12 s to 75 deg: {alt[hold].min():.2f} to {alt[hold].max():.2f} ft; max |altitude - 200 ft| "
           f"from 10 s to 75 deg: {np.abs(alt[(t >= 10.0) & (t <= t75)] - 200.0).max():.2f} ft")
