@@ -254,9 +254,9 @@ def _fly(args, guard: SignalGuard) -> int:
         return _fail_input(f"--out {out}: cannot create the output folder: {e.strerror or e}")
 
     from .config import ConfigError
-    from .health import Monitor, fly
+    from .health import Monitor
     from .results import ResultsWriter
-    from .timeloop import Simulation, run_attributes
+    from .timeloop import Simulation, run, run_attributes
 
     progress = None if args.quiet else Progress(scenario.solver.end_time_s)
 
@@ -268,17 +268,17 @@ def _fly(args, guard: SignalGuard) -> int:
     argv = getattr(args, "argv", None) or sys.argv[1:]
     try:
         sim = Simulation(aircraft, scenario)
-        monitor = Monitor(sim.params, sim.info, scenario.solver.output_step_s, on_warning=on_warning)
+        monitor = Monitor(sim.model, sim.layout, scenario.solver.output_step_s, on_warning=on_warning)
         attrs = run_attributes(aircraft, scenario, sim.records())
         attrs.update(status="running", chunk_s=args.chunk_s)
         with guard.critical():
             try:
-                writer = ResultsWriter(nc, sim.info, attrs=attrs, overwrite=args.overwrite)
+                writer = ResultsWriter(nc, sim.layout, attrs=attrs, overwrite=args.overwrite)
             except FileExistsError:
                 return _fail_input(f"{nc} exists; pass --overwrite to replace it, or choose another --out")
             except OSError as e:
                 return _fail_input(f"{nc}: cannot create the results file: {_one_line(e)}")
-        failure = fly(sim, chunk_s=args.chunk_s, progress=progress, monitor=monitor, sink=writer, guard=guard)
+        failure = run(sim, chunk_s=args.chunk_s, progress=progress, monitor=monitor, sink=writer, guard=guard)
     except Interrupted as e:
         if progress is not None:
             progress.close()
@@ -353,9 +353,7 @@ def _finalize(writer, sim, monitor, guard, complete: bool, reason: str, extra: d
                      status="ok" if complete else reason.split(":")[0],
                      n_warnings=len(warnings), warnings=monitor.summary() if monitor is not None else "")
         attrs.update(extra or {})
-        from .health import records
-
-        kept = records(sim, 0, writer.n) if sim is not None and sim.n_rec >= writer.n else None
+        kept = sim.records(0, writer.n) if sim is not None and sim.n_rec >= writer.n else None
         writer.close(complete=complete, reason=reason, attrs=attrs, records=kept)
 
 

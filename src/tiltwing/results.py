@@ -7,17 +7,43 @@ docs/outputs.md lists every variable; ``output_table_markdown`` generates that l
 
 from __future__ import annotations
 
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 import xarray as xr
 
-from .assembly import D, N_DIAG
+from .config import FT, KT
+from .flight_control import PHASES
+from .layout import OUT, PITCH_LINK_OUT
 
-FT = 0.3048
-KT = 1852.0 / 3600.0
 RAD2DEG = 180.0 / np.pi
-PHASES = ["ground", "climb", "hover", "conversion", "cruise"]
+
+
+@dataclass
+class Records:
+    """Raw records of a run (numpy): times (n,), states (n, n_y), outputs (n, n_diag), sections
+    (n, n_b, n_p, 8), the layout that names them, and how the run went (meta)."""
+
+    t: np.ndarray
+    y: np.ndarray
+    diag: np.ndarray
+    sec: np.ndarray
+    layout: object
+    meta: dict = field(default_factory=dict)
+
+    def q(self, name: str) -> np.ndarray:
+        """Coordinate ``name`` over time (n,), or a blade joint 'beta', 'theta', 'zeta' (n, n_b) (SI)."""
+        return self.y[:, self.layout.blocks["q"].start + self.layout.q_index(name)]
+
+    def qdot(self, name: str) -> np.ndarray:
+        """Rate of coordinate ``name`` over time, as ``q``."""
+        return self.y[:, self.layout.qdot_index(name)]
+
+    @classmethod
+    def empty(cls, layout) -> "Records":
+        return cls(t=np.zeros(0), y=np.zeros((0, layout.n_y)), diag=np.zeros((0, layout.n_diag)),
+                   sec=np.zeros((0, layout.n_blades, layout.n_points, 8)), layout=layout)
 
 
 COORD_ATTRS = {
@@ -34,26 +60,25 @@ def dataset_rows(rec) -> list[tuple]:
 
     Every row is computed record by record (no variable mixes times), so the rows of a run's records taken
     chunk by chunk are the rows of the whole run: ResultsWriter relies on it."""
-    info = rec.info
-    nb = info.n_blades
-    s = info.slices
-    q, qd = rec.y[:, s["q"]], rec.y[:, s["qdot"]]
+    lay = rec.layout
+    a, nb, z0 = lay.addr, lay.n_blades, lay.static_z
+    q, qd = rec.y[:, lay.blocks["q"]], rec.y[:, lay.blocks["qdot"]]
     g = rec.diag
+    D = OUT._asdict()
     T, dims_b, dims_bs = ("time",), ("time", "blade"), ("time", "blade", "section")
-    beta = q[:, 4::3][:, :nb]
-    theta = q[:, 5::3][:, :nb]
-    zeta = q[:, 6::3][:, :nb]
+    beta, theta, zeta = q[:, a.flap], q[:, a.pitch], q[:, a.lag]
+    x, z, tilt, psi = q[:, a.x], q[:, a.z], q[:, a.tilt], q[:, a.azimuth]
     rows = [
-        ("x", T, q[:, 0], "m", "horizontal position of the fuselage (forward)"),
-        ("altitude", T, q[:, 1] - info.static_z, "m", "altitude of the fuselage above its start (at rest on the gear)"),
-        ("altitude_ft", T, (q[:, 1] - info.static_z) / FT, "ft", "altitude of the fuselage above its start"),
-        ("u", T, qd[:, 0], "m/s", "forward velocity"),
-        ("w", T, qd[:, 1], "m/s", "vertical velocity (up)"),
-        ("speed_kt", T, qd[:, 0] / KT, "kt", "forward speed"),
-        ("tilt", T, q[:, 2] * RAD2DEG, "deg", "wing tilt angle delta (0 = helicopter mode)"),
-        ("tilt_rate", T, qd[:, 2] * RAD2DEG, "deg/s", "wing tilt rate"),
-        ("azimuth", T, q[:, 3], "rad", "rotor azimuth psi of blade 0 (unwrapped)"),
-        ("rotor_speed", T, qd[:, 3], "rad/s", "rotor speed Omega"),
+        ("x", T, x, "m", "horizontal position of the fuselage (forward)"),
+        ("altitude", T, z - z0, "m", "altitude of the fuselage above its start (at rest on the gear)"),
+        ("altitude_ft", T, (z - z0) / FT, "ft", "altitude of the fuselage above its start"),
+        ("u", T, qd[:, a.x], "m/s", "forward velocity"),
+        ("w", T, qd[:, a.z], "m/s", "vertical velocity (up)"),
+        ("speed_kt", T, qd[:, a.x] / KT, "kt", "forward speed"),
+        ("tilt", T, tilt * RAD2DEG, "deg", "wing tilt angle delta (0 = helicopter mode)"),
+        ("tilt_rate", T, qd[:, a.tilt] * RAD2DEG, "deg/s", "wing tilt rate"),
+        ("azimuth", T, psi, "rad", "rotor azimuth psi of blade 0 (unwrapped)"),
+        ("rotor_speed", T, qd[:, a.azimuth], "rad/s", "rotor speed Omega"),
         ("collective", T, theta[:, 0] * RAD2DEG, "deg", "collective pitch theta_0 at 0.75 R"),
         ("thrust", T, g[:, D["thrust"]], "N", "rotor thrust along the shaft (blade aerodynamic loads)"),
         ("thrust_command", T, g[:, D["thrust_cmd"]], "N", "commanded thrust T* (limited)"),
@@ -84,16 +109,16 @@ def dataset_rows(rec) -> list[tuple]:
         ("collective_acceleration", T, g[:, D["theta0_ddot"]] * RAD2DEG, "deg/s^2", "collective acceleration"),
         ("altitude_command", T, g[:, D["yc"]], "m", "desired altitude y_c"),
         ("altitude_command_ft", T, g[:, D["yc"]] / FT, "ft", "desired altitude y_c"),
-        ("speed_command", T, rec.y[:, s["U_c"]], "m/s", "filtered cruise-speed command U_c"),
-        ("tilt_drift", T, q[:, 2] - g[:, D["delta_sched"]], "rad", "driving-constraint drift of the wing tilt"),
-        ("azimuth_drift", T, q[:, 3] - g[:, D["psi_sched"]], "rad", "driving-constraint drift of the azimuth"),
+        ("speed_command", T, rec.y[:, a.control], "m/s", "filtered cruise-speed command U_c"),
+        ("tilt_drift", T, tilt - g[:, D["delta_sched"]], "rad", "driving-constraint drift of the wing tilt"),
+        ("azimuth_drift", T, psi - g[:, D["psi_sched"]], "rad", "driving-constraint drift of the azimuth"),
         ("phase", T, g[:, D["phase"]].astype(np.int8), "1", "flight phase: " + ", ".join(
             f"{i} {n}" for i, n in enumerate(PHASES))),
         ("flap", dims_b, beta * RAD2DEG, "deg", "flap angle beta (tip toward +n)"),
         ("lag", dims_b, zeta * RAD2DEG, "deg", "lag angle zeta (back, against the rotation)"),
         ("pitch", dims_b, theta * RAD2DEG, "deg", "blade pitch theta (leading edge up)"),
         ("pitch_drift", dims_b, (theta - theta[:, :1]) , "rad", "pitch driving-constraint drift from blade 0"),
-        ("pitch_link_moment", dims_b, g[:, N_DIAG:N_DIAG + nb], "N m", "pitch-link moment (pitch drive multiplier)"),
+        ("pitch_link_moment", dims_b, g[:, PITCH_LINK_OUT:PITCH_LINK_OUT + nb], "N m", "pitch-link moment (pitch drive multiplier)"),
         ("section_alpha", dims_bs, rec.sec[..., 0] * RAD2DEG, "deg", "section angle of attack"),
         ("section_speed", dims_bs, rec.sec[..., 1], "m/s", "section speed relative to the air"),
         ("section_CN", dims_bs, rec.sec[..., 2], "1", "section normal-force coefficient"),
@@ -104,10 +129,10 @@ def dataset_rows(rec) -> list[tuple]:
 
 
 def build_dataset(rec, attrs: dict | None = None) -> xr.Dataset:
-    info = rec.info
+    lay = rec.layout
     coords = dict(time=xr.Variable("time", rec.t, attrs=COORD_ATTRS["time"]),
-                  blade=xr.Variable("blade", np.arange(info.n_blades), attrs=COORD_ATTRS["blade"]),
-                  section=xr.Variable("section", info.radii, attrs=COORD_ATTRS["section"]))
+                  blade=xr.Variable("blade", np.arange(lay.n_blades), attrs=COORD_ATTRS["blade"]),
+                  section=xr.Variable("section", lay.section_radii, attrs=COORD_ATTRS["section"]))
     data_vars = {name: xr.Variable(dims, np.asarray(data), attrs=dict(units=units, long_name=long_name))
                  for name, dims, data, units, long_name in dataset_rows(rec)}
     ds = xr.Dataset({**coords, **data_vars})  # dimension coordinates first, as before
@@ -137,22 +162,18 @@ class ResultsWriter:
     Without ``overwrite`` the file is created exclusively: an existing file raises FileExistsError.
     """
 
-    def __init__(self, path: Path, info, attrs: dict | None = None, overwrite: bool = False,
+    def __init__(self, path: Path, layout, attrs: dict | None = None, overwrite: bool = False,
                  chunk_records: int = 100):
         import h5netcdf
         import h5py
-
-        from .timeloop import Records
 
         self.path = Path(path)
         self._h5 = h5py.File(self.path, "w" if overwrite else "x", track_order=True)
         try:
             self._nc = h5netcdf.File(self._h5, "w")
-            empty = Records(t=np.zeros(0), y=np.zeros((0, info.n_y)), diag=np.zeros((0, N_DIAG + info.n_blades)),
-                            sec=np.zeros((0, info.n_blades, info.n_points, 8)), info=info)
-            ds = build_dataset(empty)
+            ds = build_dataset(Records.empty(layout))
             nc = self._nc
-            nc.dimensions = {"time": None, "blade": info.n_blades, "section": info.n_points}
+            nc.dimensions = {"time": None, "blade": layout.n_blades, "section": layout.n_points}
             for name in ("time", "blade", "section"):
                 c = ds[name]
                 v = nc.create_variable(name, c.dims, c.dtype, chunks=(chunk_records,) if name == "time" else None)
@@ -286,10 +307,11 @@ This table is generated: `.venv/bin/python -m tiltwing.results docs/outputs.md`.
 
 
 def write_outputs_doc(path) -> None:
-    from .config import load_aircraft, scenario_from_dict
-    from .timeloop import simulate
+    from .config import load_aircraft, load_scenario
+    from .model import build_model
 
-    ds = simulate(load_aircraft(), scenario_from_dict({"solver": {"end_time_s": 0.02}}))
+    _, layout = build_model(load_aircraft(), load_scenario())
+    ds = build_dataset(Records.empty(layout))
     Path(path).write_text(OUTPUTS_HEADER + output_table_markdown(ds) + "\n")
 
 

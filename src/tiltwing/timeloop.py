@@ -2,40 +2,40 @@
 
     y_{n+1} = y_n + h/6 (k1 + 2 k2 + 2 k3 + k4),   k1 = f(t, y), k2 = f(t + h/2, y + h/2 k1), ...
 
-The step h is set by accuracy (docs/model.md "Integrator"): the rotor period at 40 rad/s is 157 ms, the
-impulsive section states relax in about 1 ms (K_a T_I), the flap stops and the gear are sized not to set the
-step. ``advance`` runs whole chunks of steps in compiled code and records every ``rec_every`` steps; Python
-only sees the chunk boundaries (progress, writing to disk, health checks).
+``advance`` runs whole chunks of steps in compiled code and records every ``rec_every`` steps; Python only sees
+the chunk boundaries. ``run`` is the one run loop, for ``simulate()`` and the command line alike: after every
+chunk it calls the health monitor, the sink that keeps or writes the records, and the progress display.
 
 ``simulate`` is a pure function of picklable inputs (aircraft, scenario): no global state.
 """
 
 from __future__ import annotations
 
+import contextlib
 import time as _time
-from dataclasses import dataclass, field
 
 import numpy as np
 from numba import njit
 
-from .assembly import DIAG_NAMES, make_work, rhs
+from .assembly import make_work, rhs
 from .config import Aircraft, Scenario
-from .model import ModelInfo, blade_weight_moment, build_model, flap_static_droop, initial_state
+from .model import build_model, initial_state
+from .results import Records
 
 STATUS_OK, STATUS_NONFINITE = 0, 1
 
 
 @njit(cache=True)
-def _record(p, w, t, y, i, rec_t, rec_y, rec_diag, rec_sec):
-    rhs(p, w, t, y)
+def _record(m, w, t, y, i, rec_t, rec_y, rec_diag, rec_sec):
+    rhs(m, w, t, y)
     rec_t[i] = t
     rec_y[i, :] = y
     rec_diag[i, :] = w.diag
-    rec_sec[i] = w.sec
+    rec_sec[i] = w.blade_loads.sec
 
 
 @njit(cache=True)
-def advance(p, w, y, h, n_steps, rec_every, step0, rec_t, rec_y, rec_diag, rec_sec, rec0):
+def advance(m, w, y, h, n_steps, rec_every, step0, rec_t, rec_y, rec_diag, rec_sec, rec0):
     """Advance y in place by n_steps RK4 steps from step step0 (time step0 h); record at the global steps that
     are multiples of rec_every. Returns (steps done, records written, status).
     """
@@ -44,21 +44,21 @@ def advance(p, w, y, h, n_steps, rec_every, step0, rec_t, rec_y, rec_diag, rec_s
     for n in range(n_steps):
         t = (step0 + n) * h  # from the global step index: the same times whatever the chunking
         if (step0 + n) % rec_every == 0 and nrec < rec_t.shape[0]:
-            _record(p, w, t, y, nrec, rec_t, rec_y, rec_diag, rec_sec)
+            _record(m, w, t, y, nrec, rec_t, rec_y, rec_diag, rec_sec)
             nrec += 1
-        rhs(p, w, t, y)
+        rhs(m, w, t, y)
         for i in range(ny):
             w.k1[i] = w.ydot[i]
             w.ytmp[i] = y[i] + 0.5 * h * w.ydot[i]
-        rhs(p, w, t + 0.5 * h, w.ytmp)
+        rhs(m, w, t + 0.5 * h, w.ytmp)
         for i in range(ny):
             w.k2[i] = w.ydot[i]
             w.ytmp[i] = y[i] + 0.5 * h * w.ydot[i]
-        rhs(p, w, t + 0.5 * h, w.ytmp)
+        rhs(m, w, t + 0.5 * h, w.ytmp)
         for i in range(ny):
             w.k3[i] = w.ydot[i]
             w.ytmp[i] = y[i] + h * w.ydot[i]
-        rhs(p, w, t + h, w.ytmp)
+        rhs(m, w, t + h, w.ytmp)
         ok = True
         for i in range(ny):
             y[i] += h / 6.0 * (w.k1[i] + 2.0 * w.k2[i] + 2.0 * w.k3[i] + w.ydot[i])
@@ -69,38 +69,29 @@ def advance(p, w, y, h, n_steps, rec_every, step0, rec_t, rec_y, rec_diag, rec_s
     return n_steps, nrec - rec0, STATUS_OK
 
 
-@dataclass
-class Records:
-    """Raw records of a run (numpy), turned into a dataset by results.py."""
-
-    t: np.ndarray
-    y: np.ndarray
-    diag: np.ndarray
-    sec: np.ndarray
-    info: ModelInfo
-    meta: dict = field(default_factory=dict)
-
-
 class Simulation:
-    """A run in progress: the compiled model, its work block and state. ``run`` advances it in chunks."""
+    """A run in progress: the compiled model, its layout, work block and state, and the records so far.
 
-    def __init__(self, aircraft: Aircraft, scenario: Scenario):
+    ``collective='external'`` makes the plant's inputs u come from ``set_input`` (held until changed)
+    instead of the flight controller; ``order`` is the tree's body order (for tests of the layout).
+    """
+
+    def __init__(self, aircraft: Aircraft, scenario: Scenario, order: str = "by_blade",
+                 collective: str | None = None):
         self.aircraft, self.scenario = aircraft, scenario
-        self.params, self.info = build_model(aircraft, scenario)
-        self.work = make_work(self.params)
-        self.y = initial_state(self.params, self.info, scenario)
-        if not self.params.rotor_held and self.params.rig == 0:
-            flap_static_droop(self.params, self.info, self.y, blade_weight_moment(aircraft))
+        self.model, self.layout = build_model(aircraft, scenario, order=order, collective=collective)
+        self.work = make_work(self.model, self.layout.n_diag)
+        self.y = initial_state(self.model, self.layout, aircraft, scenario)
         sol = scenario.solver
         self.h = sol.step_s
         self.rec_every = int(round(sol.output_step_s / sol.step_s))
         self.n_steps = int(round(sol.end_time_s / sol.step_s))
         n_rec = self.n_steps // self.rec_every + 1
-        nb, npts = self.info.n_blades, self.info.n_points
+        lay = self.layout
         self.rec_t = np.zeros(n_rec)
-        self.rec_y = np.zeros((n_rec, self.info.n_y))
-        self.rec_diag = np.zeros((n_rec, len(DIAG_NAMES) + nb))
-        self.rec_sec = np.zeros((n_rec, nb, npts, 8))
+        self.rec_y = np.zeros((n_rec, lay.n_y))
+        self.rec_diag = np.zeros((n_rec, lay.n_diag))
+        self.rec_sec = np.zeros((n_rec, lay.n_blades, lay.n_points, 8))
         self.step = 0
         self.n_rec = 0
         self.status = STATUS_OK
@@ -110,10 +101,19 @@ class Simulation:
     def t(self) -> float:
         return self.step * self.h
 
+    def set_input(self, **u: float) -> None:
+        """Set the plant inputs (rad/s^2, by name: collective, tilt, rotor) used in 'external' mode."""
+        from .layout import INPUTS
+
+        for name, value in u.items():
+            if name not in INPUTS:
+                raise KeyError(f"no input named {name!r}; the plant's inputs are {', '.join(INPUTS)}")
+            self.work.u_external[INPUTS.index(name)] = float(value)
+
     def run_chunk(self, n_steps: int) -> int:
         n_steps = min(n_steps, self.n_steps - self.step)
         t0 = _time.perf_counter()
-        done, nrec, status = advance(self.params, self.work, self.y, self.h, n_steps, self.rec_every,
+        done, nrec, status = advance(self.model, self.work, self.y, self.h, n_steps, self.rec_every,
                                      self.step, self.rec_t, self.rec_y, self.rec_diag, self.rec_sec,
                                      self.n_rec)
         self.wall += _time.perf_counter() - t0
@@ -125,42 +125,126 @@ class Simulation:
     def finish(self) -> None:
         """Record the final state (the step count is a multiple of the output step)."""
         if self.step == self.n_steps and self.n_steps % self.rec_every == 0 and self.n_rec < len(self.rec_t):
-            _record(self.params, self.work, self.t, self.y, self.n_rec, self.rec_t, self.rec_y, self.rec_diag,
+            _record(self.model, self.work, self.t, self.y, self.n_rec, self.rec_t, self.rec_y, self.rec_diag,
                     self.rec_sec)
             self.n_rec += 1
 
-    def records(self) -> Records:
-        n = self.n_rec
-        return Records(t=self.rec_t[:n].copy(), y=self.rec_y[:n].copy(), diag=self.rec_diag[:n].copy(),
-                       sec=self.rec_sec[:n].copy(), info=self.info,
+    def warm_up(self) -> None:
+        """Compile (or load from the on-disk cache) the kernels without advancing the run: a zero-step
+        ``advance`` and a ``_record`` into the next record slot, which the first chunk overwrites."""
+        advance(self.model, self.work, self.y, self.h, 0, self.rec_every, self.step, self.rec_t, self.rec_y,
+                self.rec_diag, self.rec_sec, self.n_rec)
+        if self.n_rec < len(self.rec_t):
+            _record(self.model, self.work, self.t, self.y.copy(), self.n_rec, self.rec_t, self.rec_y,
+                    self.rec_diag, self.rec_sec)
+
+    def replay_to_failure(self, max_steps: int):
+        """Re-run from the last record one step at a time to the step where the state went non-finite.
+        Returns (last finite state, its time, steps) or None. Diagnosis only: not part of the results."""
+        if self.n_rec == 0:
+            return None
+        i = self.n_rec - 1
+        y = self.rec_y[i].copy()
+        if not np.all(np.isfinite(y)):
+            return None
+        w = make_work(self.model, self.layout.n_diag)
+        w.u_external[:] = self.work.u_external
+        lay = self.layout
+        e_t, e_y = np.zeros(0), np.zeros((0, lay.n_y))
+        e_d, e_s = np.zeros((0, lay.n_diag)), np.zeros((0, lay.n_blades, lay.n_points, 8))
+        prev = y.copy()
+        for n in range(max_steps):
+            prev[:] = y
+            _, _, status = advance(self.model, w, y, self.h, 1, 1, i * self.rec_every + n, e_t, e_y, e_d, e_s, 0)
+            if status != STATUS_OK:
+                return prev, float(self.rec_t[i]) + n * self.h, n
+        return None
+
+    def records(self, i0: int = 0, i1: int | None = None) -> Records:
+        """Records [i0, i1) (copies)."""
+        i1 = self.n_rec if i1 is None else i1
+        return Records(t=self.rec_t[i0:i1].copy(), y=self.rec_y[i0:i1].copy(), diag=self.rec_diag[i0:i1].copy(),
+                       sec=self.rec_sec[i0:i1].copy(), layout=self.layout,
                        meta=dict(wall_time_s=self.wall, step_s=self.h, status=self.status))
 
 
-def run_records(aircraft: Aircraft, scenario: Scenario, chunk_s: float = 1.0, progress=None) -> Records:
-    sim = Simulation(aircraft, scenario)
-    chunk = max(sim.rec_every, int(round(chunk_s / sim.h)) // sim.rec_every * sim.rec_every)
+def chunk_steps(sim: Simulation, chunk_s: float = 1.0) -> int:
+    """Steps in a chunk of about chunk_s simulated seconds, a multiple of the output step (equal chunk_s give
+    equal results bit for bit)."""
+    return max(sim.rec_every, int(round(chunk_s / sim.h)) // sim.rec_every * sim.rec_every)
+
+
+def run(sim: Simulation, chunk_s: float = 1.0, progress=None, monitor=None, sink=None, guard=None,
+        written: int = 0):
+    """Fly a Simulation to its end time in chunks; returns the health Failure that stopped it, or None.
+
+    After every chunk: ``monitor.check(sim, i0, i1, status)`` (health.Monitor), ``sink(records)`` with the new
+    records [i0, i1) (up to and including a failing record), ``progress(sim)``. ``guard.critical()``
+    (optional context manager) wraps each chunk so that a signal handler can defer an interrupt to the chunk
+    boundary and a file is never half-written. Without a monitor a non-finite state stops the run silently.
+    """
+    critical = guard.critical if guard is not None else contextlib.nullcontext
+    chunk = chunk_steps(sim, chunk_s)
+    if progress is not None and hasattr(progress, "warming"):
+        progress.warming()
+    sim.warm_up()
+    if progress is not None and hasattr(progress, "start"):
+        progress.start()
+    failure = None
     while sim.step < sim.n_steps:
-        if sim.run_chunk(chunk) != STATUS_OK:
+        with critical():
+            status = sim.run_chunk(chunk)
+            if status == STATUS_OK and sim.step == sim.n_steps:
+                sim.finish()
+            n_keep = sim.n_rec
+            if monitor is not None:
+                failure = monitor.check(sim, written, sim.n_rec, status)
+                if failure is not None and failure.record is not None:
+                    n_keep = failure.record + 1
+            if sink is not None and n_keep > written:
+                sink(sim.records(written, n_keep))
+            written = n_keep
+        if failure is not None or status != STATUS_OK:
             break
         if progress is not None:
             progress(sim)
-    sim.finish()
+    if sim.n_steps == 0:
+        sim.finish()
+    return failure
+
+
+def run_records(aircraft: Aircraft, scenario: Scenario, chunk_s: float = 1.0, progress=None, **options) -> Records:
+    """The raw records of a run by the same loop, without health checks (test rigs; options: Simulation's)."""
+    sim = Simulation(aircraft, scenario, **options)
+    run(sim, chunk_s=chunk_s, progress=progress)
     return sim.records()
 
 
 def simulate(aircraft: Aircraft | None = None, scenario: Scenario | None = None, progress=None):
     """Fly a scenario with an aircraft (packaged defaults when None) and return the results xarray Dataset.
 
-    A pure function of its (picklable) inputs: run many side by side with multiprocessing or a cluster.
+    The same run loop and health checks as ``tiltwing fly``: the dataset's attributes ``status``
+    ("ok", "numerical failure", "non-finite state"), ``failure`` and ``warnings`` say how the run went, and
+    the records stop at a failure. A pure function of its (picklable) inputs: run many side by side.
     ``progress``, if given, is called with the Simulation after every simulated second.
     """
     from .config import load_aircraft, load_scenario
+    from .health import Monitor
     from .results import build_dataset
 
     aircraft = load_aircraft() if aircraft is None else aircraft
     scenario = load_scenario() if scenario is None else scenario
-    rec = run_records(aircraft, scenario, progress=progress)
-    return build_dataset(rec, attrs=run_attributes(aircraft, scenario, rec))
+    sim = Simulation(aircraft, scenario)
+    monitor = Monitor(sim.model, sim.layout, scenario.solver.output_step_s)
+    failure = run(sim, progress=progress, monitor=monitor)
+    warnings = monitor.finish()
+    n = failure.record + 1 if failure is not None and failure.record is not None else sim.n_rec
+    rec = sim.records(0, n)
+    attrs = run_attributes(aircraft, scenario, rec)
+    if failure is not None:
+        attrs.update(status="numerical failure", complete=0, failure=failure.message(), **failure.attrs())
+    attrs.update(n_warnings=len(warnings), warnings=monitor.summary())
+    return build_dataset(rec, attrs=attrs)
 
 
 def run_attributes(aircraft: Aircraft, scenario: Scenario, rec: Records) -> dict:
@@ -171,6 +255,7 @@ def run_attributes(aircraft: Aircraft, scenario: Scenario, rec: Records) -> dict
     return dict(
         tiltwing_version=__version__, wall_time_s=rec.meta["wall_time_s"], step_s=rec.meta["step_s"],
         status="ok" if rec.meta["status"] == STATUS_OK else "non-finite state",
+        complete=int(rec.meta["status"] == STATUS_OK),
         total_mass_kg=aircraft.total_mass_kg, cruise_speed_kt=scenario.cruise.speed_kt,
         aircraft_toml=dump_toml(aircraft), scenario_toml=dump_toml(scenario),
     )

@@ -12,10 +12,9 @@ from scipy.integrate import solve_ivp
 from scipy.linalg import expm
 
 from tiltwing.control.collective import (
-    K_DEFAULT,
     OMEGA_CT_MIN,
-    TAU_DEFAULT,
     TAU_STOP,
+    CollectiveLaw,
     advance_ratio,
     collective_accel,
     collective_thrust_slope,
@@ -23,8 +22,9 @@ from tiltwing.control.collective import (
 )
 
 SIG, A_LIFT, R, OM, RHO = 0.102, 5.73, 5.0, 40.0, 1.225
-K, TAU = K_DEFAULT, TAU_DEFAULT
+K, TAU = 0.15, 0.15  # a reference law (the packaged one, K 0.25, tau 0.08 s, is flown in tests/mission)
 TH_MIN, TH_MAX = math.radians(-5.0), math.radians(50.0)
+LAW = CollectiveLaw(SIG, A_LIFT, K, TAU, TH_MIN, TH_MAX)
 M11 = 8.0 / (3.0 * math.pi)
 J0 = collective_thrust_slope(0.0, SIG, A_LIFT)
 
@@ -46,7 +46,7 @@ def test_free_law_value():
     # away from the limits the output is the law itself
     th, thd, ct, cts, mu = 0.15, 0.05, 0.0060, 0.0065, 0.1
     J = collective_thrust_slope(mu, SIG, A_LIFT)
-    a, flag = collective_accel(th, thd, ct, cts, mu, OM, SIG, A_LIFT, K, TAU, TH_MIN, TH_MAX)
+    a, flag = collective_accel(th, thd, ct, cts, mu, OM, LAW)
     assert flag == 0
     assert a == pytest.approx((K * OM * (cts - ct) / J - thd) / TAU, rel=1e-15)
 
@@ -54,7 +54,7 @@ def test_free_law_value():
 def _loop_quasi_static(t_end, ct_cmd, th0=0.1, gJ=1.0):
     def rhs(t, x):
         ct = gJ * J0 * x[0]
-        return [x[1], collective_accel(x[0], x[1], ct, ct_cmd, 0.0, OM, SIG, A_LIFT, K, TAU, TH_MIN, TH_MAX)[0]]
+        return [x[1], collective_accel(x[0], x[1], ct, ct_cmd, 0.0, OM, LAW)[0]]
 
     t = np.linspace(0.0, t_end, 4001)
     return t, solve_ivp(rhs, (0.0, t_end), [th0, 0.0], t_eval=t, rtol=1e-11, atol=1e-13, method="DOP853")
@@ -109,7 +109,7 @@ def test_closed_loop_with_inflow_lag():
     def rhs(t, x):
         th, thd, lam = x
         ct = J0 * th - k * lam
-        a = collective_accel(th, thd, ct, dct, 0.0, OM, SIG, A_LIFT, K, TAU, -1.0, 1.0)[0]
+        a = collective_accel(th, thd, ct, dct, 0.0, OM, LAW._replace(theta_min=-1.0, theta_max=1.0))[0]
         return [thd, a, OM / M11 * (ct - 4 * lam_h * lam)]
 
     t = np.linspace(0.0, 4.0, 401)
@@ -129,7 +129,7 @@ def test_unreachable_command_soft_stop_and_anti_windup():
         return 2 * J0 * TH_MAX if t < 2.0 else J0 * 0.2
 
     def rhs(t, x):
-        return [x[1], collective_accel(x[0], x[1], J0 * x[0], cmd(t), 0.0, OM, SIG, A_LIFT, K, TAU, TH_MIN, TH_MAX)[0]]
+        return [x[1], collective_accel(x[0], x[1], J0 * x[0], cmd(t), 0.0, OM, LAW)[0]]
 
     t = np.linspace(0.0, 4.0, 8001)
     sol = solve_ivp(rhs, (0.0, 4.0), [0.1, 0.0], t_eval=t, max_step=1e-3, rtol=1e-10, atol=1e-12)
@@ -138,7 +138,7 @@ def test_unreachable_command_soft_stop_and_anti_windup():
     i2 = np.searchsorted(t, 2.0) - 1
     assert TH_MAX - th[i2] < 1e-3  # within 0.06 deg of the stop after 2 s
     assert 0.0 <= thd[i2] < (TH_MAX - th[i2]) / TAU_STOP * (1 + 1e-6)  # rate bound: dist / TAU_STOP
-    assert collective_accel(th[i2], thd[i2], J0 * th[i2], 2 * J0 * TH_MAX, 0.0, OM, SIG, A_LIFT, K, TAU, TH_MIN, TH_MAX)[1] == 1
+    assert collective_accel(th[i2], thd[i2], J0 * th[i2], 2 * J0 * TH_MAX, 0.0, OM, LAW)[1] == 1
     # anti-windup: 0.1 s after the drop the collective is already moving down and has left the stop by > 1 deg
     j = np.searchsorted(t, 2.1)
     assert thd[j] < 0.0 and TH_MAX - th[j] > math.radians(1.0)
@@ -156,21 +156,19 @@ def test_stalled_rotor_sits_at_limit_without_leaving_range():
         return J0 * th_pk * math.sin(0.5 * math.pi * min(th, 2 * th_pk) / th_pk)
 
     def rhs(t, x):
-        return [x[1], collective_accel(x[0], x[1], ct_of(x[0]), 1.2 * J0 * th_pk, 0.0, OM, SIG, A_LIFT, K, TAU,
-                                       TH_MIN, TH_MAX)[0]]
+        return [x[1], collective_accel(x[0], x[1], ct_of(x[0]), 1.2 * J0 * th_pk, 0.0, OM, LAW)[0]]
 
     sol = solve_ivp(rhs, (0.0, 6.0), [0.1, 0.0], max_step=2e-3, rtol=1e-9, atol=1e-12)
     th, thd = sol.y
     assert np.all(th < TH_MAX) and np.all(th > TH_MIN)
     assert TH_MAX - th[-1] < 1e-4
-    assert collective_accel(th[-1], thd[-1], ct_of(th[-1]), 1.2 * J0 * th_pk, 0.0, OM, SIG, A_LIFT, K, TAU,
-                            TH_MIN, TH_MAX)[1] == 1
+    assert collective_accel(th[-1], thd[-1], ct_of(th[-1]), 1.2 * J0 * th_pk, 0.0, OM, LAW)[1] == 1
 
 
 def test_started_outside_range_is_driven_back():
-    a, flag = collective_accel(TH_MAX + 0.01, 0.0, 0.0, 1.0, 0.0, OM, SIG, A_LIFT, K, TAU, TH_MIN, TH_MAX)
+    a, flag = collective_accel(TH_MAX + 0.01, 0.0, 0.0, 1.0, 0.0, OM, LAW)
     assert flag == 1 and a < 0.0
-    a, flag = collective_accel(TH_MIN - 0.01, 0.0, 0.0, -1.0, 0.0, OM, SIG, A_LIFT, K, TAU, TH_MIN, TH_MAX)
+    a, flag = collective_accel(TH_MIN - 0.01, 0.0, 0.0, -1.0, 0.0, OM, LAW)
     assert flag == -1 and a > 0.0
 
 
@@ -187,7 +185,7 @@ def test_never_leaves_range(th0, rate, ct_cmd, mu):
     J = collective_thrust_slope(mu, SIG, A_LIFT)
 
     def rhs(t, x):
-        return [x[1], collective_accel(x[0], x[1], J * x[0], ct_cmd, mu, OM, SIG, A_LIFT, K, TAU, TH_MIN, TH_MAX)[0]]
+        return [x[1], collective_accel(x[0], x[1], J * x[0], ct_cmd, mu, OM, LAW)[0]]
 
     sol = solve_ivp(rhs, (0.0, 3.0), [th0, thd0], max_step=5e-3, rtol=1e-9, atol=1e-12)
     assert np.all(sol.y[0] <= TH_MAX) and np.all(sol.y[0] >= TH_MIN)

@@ -7,9 +7,7 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from tiltwing.control.guidance import (
-    K_U_DEFAULT,
-    OMEGA_N_DEFAULT,
-    ZETA_DEFAULT,
+    ThrustLaw,
     altitude_gains,
     blend_weight,
     soft_clip,
@@ -23,7 +21,8 @@ from tiltwing.control.schedules import altitude_command
 M, G = 2500.0, 9.80665
 W = M * G
 H = 200 * 0.3048
-KP, KV = altitude_gains(OMEGA_N_DEFAULT, ZETA_DEFAULT)
+OMEGA_N, ZETA, K_U = 2.0, 0.9, 0.5  # reference gains (the packaged ones are flown in tests/mission)
+KP, KV = altitude_gains(OMEGA_N, ZETA)
 DA, DB = math.radians(73.0), math.radians(77.0)
 T_MAX = 2.4 * W
 T_BAND = 0.05 * T_MAX
@@ -31,8 +30,11 @@ T_BAND = 0.05 * T_MAX
 
 def _cmd(delta, y=H, y_dot=0.0, yc=H, yc_dot=0.0, yc_ddot=0.0, U_c=0.0, U_c_dot=0.0, u=0.0, Fx=0.0, Fz=0.0,
          T_min=0.0, T_max=T_MAX):
-    return thrust_command(M, G, delta, yc, yc_dot, yc_ddot, y, y_dot, KP, KV, U_c, U_c_dot, u, K_U_DEFAULT,
-                          Fx, Fz, DA, DB, T_min, T_max, T_BAND)
+    return thrust_command(law(T_min, T_max), delta, yc, yc_dot, yc_ddot, y, y_dot, U_c, U_c_dot, u, Fx, Fz)
+
+
+def law(T_min=0.0, T_max=T_MAX):
+    return ThrustLaw(M, G, KP, KV, K_U, DA, DB, T_min, T_max, T_BAND)
 
 
 def test_gains():
@@ -50,7 +52,7 @@ def test_eq14_numbers():
     # yc_ddot = 1, rate error 0.5 m/s, position error 2 m, 400 N of drag (F_aero_z = -400 N):
     # T* = 2500 (9.80665 + 1 + 3.6*0.5 + 4*2) + 400 = 51916.625 N
     T = thrust_vertical(M, G, H, 1.0, 1.0, H - 2.0, 0.5, KP, KV, -400.0, 1.0)
-    assert T == pytest.approx(2500 * (G + 1 + 1.8 + 8) + 400, rel=1e-15)
+    assert T == pytest.approx(51916.625, rel=1e-15)
     assert T == pytest.approx(51916.625, rel=1e-15)
 
 
@@ -108,7 +110,7 @@ def test_thrust_command_continuous_through_the_blend():
     assert j1 / h1 < 1.6e6
     # and the ends are the pure laws
     T_alt = thrust_altitude_hold(M, G, H, H - 1.0, 0.2, KP, KV, 15000.0, math.cos(DA))
-    T_spd = thrust_speed_hold(M, 60.0, 1.0, 60.0, K_U_DEFAULT, -5000.0, math.sin(DB))
+    T_spd = thrust_speed_hold(M, 60.0, 1.0, 60.0, K_U, -5000.0, math.sin(DB))
     assert _cmd(DA, y=H - 1.0, y_dot=0.2, U_c=60.0, U_c_dot=1.0, u=60.0, Fx=-5000.0, Fz=15000.0)[1] == pytest.approx(T_alt, rel=1e-15)
     assert _cmd(DB, y=H - 1.0, y_dot=0.2, U_c=60.0, U_c_dot=1.0, u=60.0, Fx=-5000.0, Fz=15000.0)[1] == pytest.approx(T_spd, rel=1e-15)
 
@@ -141,7 +143,7 @@ def test_altitude_error_dynamics_match_gains():
 
     t = np.linspace(0.0, 5.0, 101)
     sol = solve_ivp(rhs, (0.0, 5.0), [H - e0, 0.0], t_eval=t, rtol=1e-11, atol=1e-12)
-    wn, z = OMEGA_N_DEFAULT, ZETA_DEFAULT
+    wn, z = OMEGA_N, ZETA
     wd = wn * math.sqrt(1 - z * z)
     e = e0 * np.exp(-z * wn * t) * (np.cos(wd * t) + z * wn / wd * np.sin(wd * t))
     assert np.max(np.abs((H - sol.y[0]) - e)) < 1e-8
@@ -156,8 +158,7 @@ def _climb(t1, T_min, T_max, wi=4.9, zi=0.68):
     def rhs(t, x):
         y, v, T, Td = x
         yc, ycd, ycdd = altitude_command(t, 6.0, t1, H)
-        Ts = W if t < 6.0 else thrust_command(M, G, 0.0, yc, ycd, ycdd, y, v, KP, KV, 0.0, 0.0, 0.0,
-                                              K_U_DEFAULT, 0.0, 0.0, DA, DB, T_min, T_max, T_BAND)[0]
+        Ts = W if t < 6.0 else thrust_command(law(T_min, T_max), 0.0, yc, ycd, ycdd, y, v, 0.0, 0.0, 0.0, 0.0, 0.0)[0]
         acc = (T - W) / M
         if y <= 0.0 and acc < 0.0:
             acc = 0.0  # on the ground

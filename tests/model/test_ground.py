@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from model_runs import ground_scenario
-from tiltwing.assembly import D
+from tiltwing.layout import OUT
 from tiltwing.config import aircraft_from_dict, scenario_from_dict
 from tiltwing.model import blade_weight_moment
 from tiltwing.timeloop import Simulation, run_records
@@ -32,9 +32,9 @@ def stopped_rotor_scenario(end_time_s=10.0):
 def cyclic_lag_deg(rec):
     """Magnitude of the cyclic (whirling) lag component |zeta_1c + i zeta_1s| (deg): the one that moves the
     rotor's centre of mass off the shaft and couples with the hub on its gear (ground resonance)."""
-    nb = rec.info.n_blades
-    zeta = rec.y[:, 6::3][:, :nb]
-    psi = rec.y[:, 3][:, None] + 2 * math.pi * np.arange(nb) / nb
+    nb = rec.layout.n_blades
+    zeta = rec.q("zeta")
+    psi = rec.q("psi")[:, None] + 2 * math.pi * np.arange(nb) / nb
     zc = 2.0 / nb * np.sum(zeta * np.cos(psi), axis=1)
     zs = 2.0 / nb * np.sum(zeta * np.sin(psi), axis=1)
     return np.degrees(np.hypot(zc, zs))
@@ -43,20 +43,20 @@ def cyclic_lag_deg(rec):
 def test_at_rest_on_the_gear_with_the_rotor_stopped(aircraft):
     rec = run_records(aircraft, stopped_rotor_scenario())
     assert rec.meta["status"] == 0 and rec.t[-1] == pytest.approx(10.0)
-    q, qd = rec.y[:, :16], rec.y[:, 16:32]
-    assert np.all(qd[:, 3] == 0.0)  # rotor stopped
-    assert np.max(np.abs(q[:, 0] - q[0, 0])) < 1e-3  # x drift (measured 2e-29 m)
-    assert np.max(np.abs(q[:, 1] - q[0, 1])) < 1e-3  # z drift (measured 7e-12 m)
+    x, z = rec.q("x"), rec.q("z")
+    assert np.all(rec.qdot("psi") == 0.0)  # rotor stopped
+    assert np.max(np.abs(x - x[0])) < 1e-3  # x drift (measured 2e-29 m)
+    assert np.max(np.abs(z - z[0])) < 1e-3  # z drift (measured 7e-12 m)
     # the start is the static equilibrium: gear deflection M g / k_z, gear force = weight
-    assert q[0, 1] == pytest.approx(-aircraft.weight_N / aircraft.landing_gear.stiffness_z_N_per_m, rel=1e-12)
-    assert np.allclose(rec.diag[:, D["gear_Fz"]], aircraft.weight_N, rtol=1e-6)
+    assert z[0] == pytest.approx(-aircraft.weight_N / aircraft.landing_gear.stiffness_z_N_per_m, rel=1e-12)
+    assert np.allclose(rec.diag[:, OUT.gear_Fz], aircraft.weight_N, rtol=1e-6)
     # blades on their droop stops, sunk by the weight moment over the stop stiffness (3e-5 rad)
-    beta = q[:, 4::3][:, :4]
+    beta = rec.q("beta")
     r = aircraft.rotor
     sink = blade_weight_moment(aircraft) / r.stop_stiffness_N_m_per_rad
     assert np.max(np.abs(beta - (r.droop_stop_rad - sink))) < 1e-6
     assert np.max(np.abs(beta - r.droop_stop_rad)) < 1e-4
-    assert np.max(np.abs(q[:, 6::3])) < 1e-9  # no lag
+    assert np.max(np.abs(rec.q("zeta"))) < 1e-9  # no lag
 
 
 @pytest.fixture(scope="module")
@@ -65,9 +65,10 @@ def spin_up(aircraft):
     perturbation of 2 deg (zeta_k += 2 deg cos psi_k) excites the ground-resonance mode."""
     sim = Simulation(aircraft, ground_scenario(10.0))
     sim.run_chunk(int(round(6.0 / sim.h)))
-    psi = sim.y[3]
-    for k in range(4):
-        sim.y[6 + 3 * k] += math.radians(2.0) * math.cos(psi + k * math.pi / 2)
+    lay = sim.layout
+    psi = sim.y[lay.coordinate("psi")]
+    for k in range(lay.n_blades):
+        sim.y[lay.coordinate(f"zeta_{k}")] += math.radians(2.0) * math.cos(psi + 2 * k * math.pi / lay.n_blades)
     sim.run_chunk(sim.n_steps)
     sim.finish()
     return sim.records()
@@ -77,8 +78,8 @@ def test_spin_up_lag_bounded_and_aircraft_stays_on_the_ground(aircraft, spin_up)
     rec = spin_up
     t = rec.t
     assert rec.meta["status"] == 0
-    assert rec.y[-1, 19] == pytest.approx(40.0, rel=1e-12)
-    zeta = np.degrees(rec.y[:, 6::3][:, :4])
+    assert rec.qdot("psi")[-1] == pytest.approx(40.0, rel=1e-12)
+    zeta = np.degrees(rec.q("zeta"))
     during = (t >= 1.0) & (t < 6.0)
     assert np.max(np.abs(zeta[during])) < LAG_BOUND_DEG  # measured 5.9 deg at 2.8 s (Omega = 15.7 rad/s)
     assert np.max(zeta[during]) > 3.0  # the spin-up torque does lag the blades back
@@ -86,10 +87,10 @@ def test_spin_up_lag_bounded_and_aircraft_stays_on_the_ground(aircraft, spin_up)
     late = (t >= 5.0) & (t < 6.0)
     assert np.ptp(zeta[late & (t > 5.5)]) < 0.1 * np.ptp(zeta[(t >= 4.5) & (t < 5.0)])
     # on the ground throughout: gear force > 0, altitude within 2 mm of the start, no sliding
-    alt = rec.y[:, 1] - rec.info.static_z
-    assert np.min(rec.diag[:, D["gear_Fz"]]) > 0.9 * aircraft.weight_N  # measured 0.987 W
+    alt = rec.q("z") - rec.layout.static_z
+    assert np.min(rec.diag[:, OUT.gear_Fz]) > 0.9 * aircraft.weight_N  # measured 0.987 W
     assert np.max(np.abs(alt)) < 2e-3  # measured 0.66 mm
-    assert np.max(np.abs(rec.y[:, 0])) < 1e-2  # x (the 6 s kick moves the rotor's mass centre 5.5 mm)
+    assert np.max(np.abs(rec.q("x"))) < 1e-2  # x (the 6 s kick moves the rotor's mass centre 5.5 mm)
 
 
 def test_no_ground_resonance_at_full_speed(aircraft, spin_up):
@@ -105,7 +106,7 @@ def test_no_ground_resonance_at_full_speed(aircraft, spin_up):
     assert 0.7 * isolated < rate < 1.3 * isolated, (rate, isolated)
     windows = [np.max(cyc[(t >= a) & (t < a + 0.5)]) for a in (6.0, 7.0, 8.0, 9.0)]
     assert all(b < 0.1 * a for a, b in zip(windows, windows[1:])), windows
-    x = rec.y[:, 0]
+    x = rec.q("x")
     assert np.ptp(x[t > 9.0]) < 1e-3 * np.ptp(x[(t > 6.0) & (t < 7.0)])
 
 
@@ -114,5 +115,5 @@ def test_without_lag_spring_the_spin_up_lag_is_large():
     and the small centrifugal stiffness at low speed, lags the blades by about 65 deg (measured 65.2)."""
     ac = aircraft_from_dict({"rotor": {"lag_spring_N_m_per_rad": 0.0}})
     rec = run_records(ac, ground_scenario(6.0))
-    zeta = np.degrees(rec.y[:, 6::3][:, :4])
+    zeta = np.degrees(rec.q("zeta"))
     assert 45.0 < np.max(zeta) < 85.0

@@ -19,7 +19,7 @@ from model_runs import OMEGA, hover_run, last_revolutions
 from steady_rotor import BladeModel, linear_coning, textbook_bem_thrust
 from tiltwing.aero.bl_constants import COL_ALPHA1, N_COLS, bl_at_mach, bl_table
 from tiltwing.aero.blade_element import gauss_points
-from tiltwing.assembly import D
+from tiltwing.layout import OUT
 
 COLLECTIVES = (4.0, 8.0, 12.0)
 N_REV = 4  # revolutions averaged at the end of the 3 s run (19 revolutions; the slowest transient, the lag
@@ -30,10 +30,10 @@ def steady(rec):
     """Means over the last N_REV revolutions: thrust (N), v0 (m/s), beta, zeta (rad, blade mean)."""
     m = last_revolutions(rec.t, N_REV)
     g = rec.diag[m]
-    q = rec.y[m]
-    return dict(T=g[:, D["thrust"]].mean(), T_ripple=np.ptp(g[:, D["thrust"]]), v0=g[:, D["v0"]].mean(),
-                beta=q[:, 4::3][:, :4].mean(), zeta=q[:, 6::3][:, :4].mean(),
-                beta_spread=np.ptp(q[:, 4::3][:, :4]), alpha=rec.sec[m][:, :, :, 0], speed=rec.sec[m][:, :, :, 1])
+    beta, zeta = rec.q("beta")[m], rec.q("zeta")[m]
+    return dict(T=g[:, OUT.thrust].mean(), T_ripple=np.ptp(g[:, OUT.thrust]), v0=g[:, OUT.v0].mean(),
+                beta=beta.mean(), zeta=zeta.mean(),
+                beta_spread=np.ptp(beta), alpha=rec.sec[m][:, :, :, 0], speed=rec.sec[m][:, :, :, 1])
 
 
 @pytest.fixture(scope="module")

@@ -25,16 +25,16 @@ def early_run(aircraft, **rig):
 
 def test_whirl_tower_clamps_the_fuselage(aircraft):
     rec = early_run(aircraft, mode="whirl_tower")
-    assert np.all(rec.y[:, 0] == 0.0) and np.all(rec.y[:, 1] == 0.0)
-    assert rec.info.static_z == 0.0
+    assert np.all(rec.q("x") == 0.0) and np.all(rec.q("z") == 0.0)
+    assert rec.layout.static_z == 0.0
 
 
 def test_whirl_tower_clamps_the_wing(aircraft):
     rec = early_run(aircraft, mode="whirl_tower")
-    assert np.max(np.abs(rec.y[:, 2])) < 1e-12
+    assert np.max(np.abs(rec.q("delta"))) < 1e-12
 
 
 def test_free_rig_follows_the_tilt_schedule(aircraft):
     """Control case for the test above: in the free rig the same schedule tilts the wing."""
     rec = early_run(aircraft, mode="free")
-    assert np.degrees(rec.y[-1, 2]) > 30.0
+    assert np.degrees(rec.q("delta")[-1]) > 30.0

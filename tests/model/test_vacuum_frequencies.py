@@ -68,7 +68,7 @@ def undamped():
 def test_flap_frequency(undamped):
     ac, rec = undamped
     w = flap_frequency_formula(ac)
-    beta = rec.y[:, 4::3][:, :4]
+    beta = rec.q("beta")
     assert beta.min() > ac.rotor.droop_stop_rad + math.radians(0.5)  # stops never touched
     assert beta.max() < ac.rotor.up_stop_rad
     for k in range(4):
@@ -83,7 +83,7 @@ def test_lag_frequency_with_spring(undamped):
     ac, rec = undamped
     w = lag_frequency_formula(ac)
     assert abs(w / ac.lag_frequency_rad_s(OMEGA) - 1.0) < 1e-12
-    zeta = rec.y[:, 6::3][:, :4]
+    zeta = rec.q("zeta")
     for k in range(4):
         period, n = zero_crossing_period(rec.t, zeta[:, k])
         assert n >= 14
@@ -101,7 +101,7 @@ def test_lag_damped_frequency_and_decay(aircraft):
     wn = lag_frequency_formula(aircraft)
     z = c / (2 * I * wn)
     wd = wn * math.sqrt(1 - z * z)
-    zeta = rec.y[:, 6]
+    zeta = rec.q("zeta_0")
     x = zeta  # the equilibrium is zeta = 0 (no aerodynamics, pitch 0)
     s = np.sign(x)
     idx = np.where(s[:-1] * s[1:] < 0)[0]

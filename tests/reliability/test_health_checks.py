@@ -7,10 +7,10 @@ import math
 import numpy as np
 import pytest
 
-from tiltwing.assembly import D
+from tiltwing.layout import OUT
 from tiltwing.config import aircraft_from_dict, load_aircraft, load_scenario, scenario_from_dict
-from tiltwing.health import Limits, Monitor, fly
-from tiltwing.timeloop import Simulation
+from tiltwing.health import Limits, Monitor
+from tiltwing.timeloop import Simulation, run
 
 
 def _scenario(**solver):
@@ -24,8 +24,16 @@ def ran():
     """The paper's flight, first simulated second (100 records)."""
     sc = _scenario(end_time_s=1.0)
     sim = Simulation(load_aircraft(), sc)
-    assert fly(sim) is None
+    assert run(sim) is None
     return sim
+
+
+def Q(name):
+    """Column of coordinate ``name`` in the records' state (the layout of the default model)."""
+    return _LAYOUT.coordinate(name)
+
+
+_LAYOUT = Simulation(load_aircraft(), load_scenario()).layout
 
 
 def check(sim, tamper):
@@ -35,7 +43,7 @@ def check(sim, tamper):
     s = copy.copy(sim)
     s.rec_t, s.rec_y, s.rec_diag, s.rec_sec = (a.copy() for a in (sim.rec_t, sim.rec_y, sim.rec_diag, sim.rec_sec))
     tamper(s)
-    m = Monitor(s.params, s.info, 0.01)
+    m = Monitor(s.model, s.layout, 0.01)
     return m.check(s, 0, s.n_rec, 0), m
 
 
@@ -45,20 +53,20 @@ def test_clean_records_pass(ran):
 
 
 @pytest.mark.parametrize("what, tamper, quantity, words", [
-    ("nan in the state", lambda s: s.rec_y.__setitem__((40, 4), np.nan), "record", ["non-finite", "beta_0"]),
-    ("inf in a diagnostic", lambda s: s.rec_diag.__setitem__((40, D["thrust"]), np.inf), "record",
+    ("nan in the state", lambda s: s.rec_y.__setitem__((40, Q("beta_0")), np.nan), "record", ["non-finite", "beta_0"]),
+    ("inf in a diagnostic", lambda s: s.rec_diag.__setitem__((40, OUT.thrust), np.inf), "record",
      ["non-finite", "thrust"]),
-    ("tilt drift", lambda s: s.rec_y.__setitem__((40, 2), s.rec_diag[40, D["delta_sched"]] + 2e-8), "tilt_drift",
+    ("tilt drift", lambda s: s.rec_y.__setitem__((40, Q("delta")), s.rec_diag[40, OUT.delta_sched] + 2e-8), "tilt_drift",
      ["drift", "wing tilt", "1e-08 rad"]),
-    ("azimuth drift", lambda s: s.rec_y.__setitem__((40, 3), s.rec_diag[40, D["psi_sched"]] - 1e-6),
+    ("azimuth drift", lambda s: s.rec_y.__setitem__((40, Q("psi")), s.rec_diag[40, OUT.psi_sched] - 1e-6),
      "azimuth_drift", ["drift", "rotor azimuth"]),
-    ("pitch drift", lambda s: s.rec_y.__setitem__((40, 5 + 3 * 2), s.rec_y[40, 5] + 1e-7), "pitch_drift[blade 2]",
+    ("pitch drift", lambda s: s.rec_y.__setitem__((40, Q("theta_2")), s.rec_y[40, Q("theta_0")] + 1e-7), "pitch_drift[blade 2]",
      ["drift", "pitch of blade 2"]),
-    ("beyond the droop stop", lambda s: s.rec_y.__setitem__((40, 4 + 3 * 1), math.radians(-4.5)), "flap[blade 1]",
+    ("beyond the droop stop", lambda s: s.rec_y.__setitem__((40, Q("beta_1")), math.radians(-4.5)), "flap[blade 1]",
      ["blade 1 flap = -4.50 deg", "2.50 deg below its droop stop", "rotor.droop_stop_deg = -2 deg"]),
-    ("beyond the up stop", lambda s: s.rec_y.__setitem__((40, 4), math.radians(27.5)), "flap[blade 0]",
+    ("beyond the up stop", lambda s: s.rec_y.__setitem__((40, Q("beta_0")), math.radians(27.5)), "flap[blade 0]",
      ["above its up stop rotor.up_stop_deg = 25 deg"]),
-    ("through the ground", lambda s: s.rec_y.__setitem__((40, 1), s.info.static_z - 0.25), "altitude",
+    ("through the ground", lambda s: s.rec_y.__setitem__((40, Q("z")), s.layout.static_z - 0.25), "altitude",
      ["through the ground", "0.250 m below", "limit 0.2 m"]),
 ])
 def test_failure_names_time_phase_quantity(ran, what, tamper, quantity, words):
@@ -74,28 +82,28 @@ def test_failure_names_time_phase_quantity(ran, what, tamper, quantity, words):
 
 def test_earliest_failure_wins(ran):
     def tamper(s):
-        s.rec_y[60, 1] = s.info.static_z - 1.0
-        s.rec_y[30, 4] = math.radians(-10.0)
+        s.rec_y[60, Q("z")] = s.layout.static_z - 1.0
+        s.rec_y[30, Q("beta_0")] = math.radians(-10.0)
     f, _ = check(ran, tamper)
     assert f.record == 30 and f.quantity == "flap[blade 0]"
 
 
 def test_within_the_margins_passes(ran):
     def tamper(s):
-        s.rec_y[40, 4] = math.radians(-3.9)  # 1.9 deg beyond the droop stop
-        s.rec_y[41, 1] = s.info.static_z - 0.19
-        s.rec_y[42, 2] = s.rec_diag[42, D["delta_sched"]] + 0.9e-8
+        s.rec_y[40, Q("beta_0")] = math.radians(-3.9)  # 1.9 deg beyond the droop stop
+        s.rec_y[41, Q("z")] = s.layout.static_z - 0.19
+        s.rec_y[42, Q("delta")] = s.rec_diag[42, OUT.delta_sched] + 0.9e-8
     assert check(ran, tamper)[0] is None
 
 
 def test_warnings_say_when_and_how_long(ran):
     """coll_limit and thrust_cmd at T_max held over records 50-69 and 80-89 (phase climb set by hand)."""
     def tamper(s):
-        s.rec_diag[:, D["phase"]] = 1
-        s.rec_diag[50:70, D["coll_limit"]] = 1
-        s.rec_diag[80:90, D["coll_limit"]] = -1
-        s.rec_diag[50:60, D["thrust_cmd"]] = s.params.T_max
-        s.rec_diag[63:66, D["thrust_cmd"]] = s.params.T_max  # gap of 3 records < 0.05 s: the same episode
+        s.rec_diag[:, OUT.phase] = 1
+        s.rec_diag[50:70, OUT.coll_limit] = 1
+        s.rec_diag[80:90, OUT.coll_limit] = -1
+        s.rec_diag[50:60, OUT.thrust_cmd] = s.model.control.thrust_law.T_max
+        s.rec_diag[63:66, OUT.thrust_cmd] = s.model.control.thrust_law.T_max  # gap of 3 records < 0.05 s: the same episode
     f, m = check(ran, tamper)
     assert f is None
     w = {x.kind: x for x in m.finish()}
@@ -109,7 +117,7 @@ def test_warnings_say_when_and_how_long(ran):
 
 def test_thrust_warning_only_while_the_controller_flies(ran):
     def tamper(s):
-        s.rec_diag[:, D["thrust_cmd"]] = s.params.T_max  # phase stays 'ground': the command is not used
+        s.rec_diag[:, OUT.thrust_cmd] = s.model.control.thrust_law.T_max  # phase stays 'ground': the command is not used
     assert check(ran, tamper)[1].finish() == []
 
 
@@ -119,9 +127,9 @@ def test_warning_episode_across_chunks(ran):
 
     s = copy.copy(ran)
     s.rec_diag = ran.rec_diag.copy()
-    s.rec_diag[:, D["phase"]] = 1
-    s.rec_diag[30:70, D["coll_limit"]] = 1
-    m = Monitor(s.params, s.info, 0.01)
+    s.rec_diag[:, OUT.phase] = 1
+    s.rec_diag[30:70, OUT.coll_limit] = 1
+    m = Monitor(s.model, s.layout, 0.01)
     assert m.check(s, 0, 50, 0) is None and m.warnings == []
     assert m.check(s, 50, 100, 0) is None
     (w,) = m.warnings
@@ -133,11 +141,11 @@ def test_soft_flap_stop_fails_at_the_start():
     d = load_aircraft().model_dump(mode="json", exclude_none=True)
     d["rotor"]["stop_stiffness_N_m_per_rad"] = 5.0e3
     sim = Simulation(aircraft_from_dict(d), _scenario(end_time_s=1.0))
-    f = fly(sim, monitor=Monitor(sim.params, sim.info, 0.01))
+    f = run(sim, monitor=Monitor(sim.model, sim.layout, 0.01))
     assert f is not None and f.time_s == 0.0 and f.phase == "ground" and f.quantity.startswith("flap[blade")
     assert "below its droop stop" in f.detail
 
 
 def test_custom_limits(ran):
-    f = Monitor(ran.params, ran.info, 0.01, limits=Limits(flap_margin_deg=0.001)).check(ran, 0, ran.n_rec, 0)
+    f = Monitor(ran.model, ran.layout, 0.01, limits=Limits(flap_margin_deg=0.001)).check(ran, 0, ran.n_rec, 0)
     assert f is not None and f.quantity.startswith("flap")  # the blades rest about 0.016 deg past the droop stop

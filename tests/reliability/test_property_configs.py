@@ -85,7 +85,7 @@ def test_former_gap_is_caught_by_the_health_check_when_config_is_bypassed(name, 
     ac, sc = _unchecked(path, value)
     sim = short_run(ac, sc)
     assert not finite_run(sim)
-    assert Monitor(sim.params, sim.info, 0.01).check(sim, 0, sim.n_rec, sim.status) is not None
+    assert Monitor(sim.model, sim.layout, 0.01).check(sim, 0, sim.n_rec, sim.status) is not None
 
 
 def test_former_gap_through_the_cli(tmp_path, run_main):

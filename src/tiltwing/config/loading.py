@@ -252,8 +252,9 @@ def check_compatible(aircraft: Aircraft, scenario: Scenario, aircraft_source: st
     n = r.blades
     for name in ("initial_flap_deg", "initial_lag_deg"):
         v = getattr(rig, name)
-        if len(v) != n:
-            add(f"rig.{name}", list(v), f"{n} angles, one per blade (rotor.blades = {n} in {aircraft_source})")
+        if len(v) not in (0, n):
+            add(f"rig.{name}", list(v), f"{n} angles, one per blade (rotor.blades = {n} in {aircraft_source}), "
+                "or [] for 0 on every blade")
     bad = [a for a in rig.initial_flap_deg if not r.droop_stop_deg <= a <= r.up_stop_deg]
     if bad:
         add("rig.initial_flap_deg", list(rig.initial_flap_deg),

@@ -39,7 +39,7 @@ DEFAULT_CT_OVER_SIGMA_MAX = 0.16
 #: relative tolerance of "output step is an integer multiple of the integrator step"
 _MULTIPLE_RTOL = 1e-6
 
-AngleList = Annotated[tuple[Float, ...], BeforeValidator(length_check(None, "angles (one per blade)", 1))]
+AngleList = Annotated[tuple[Float, ...], BeforeValidator(length_check(None, "angles (one per blade)", 0))]
 SchedulePoint = Annotated[tuple[Float, Float], BeforeValidator(length_check(2, "numbers [t_s, deg]"))]
 
 
@@ -242,10 +242,11 @@ class Rig(ConfigModel):
     rotor_speed: Literal["scheduled", "held"] = F(
         "scheduled", "'scheduled': spin-up from rest as in [spin_up]; 'held': spin_up.rotor_speed_rad_s "
         "from t = 0")
-    initial_flap_deg: AngleList = F((0.0, 0.0, 0.0, 0.0), "initial flap angle of each blade (one per blade)",
-                                    "deg", check="one per blade, in [droop_stop_deg, up_stop_deg]")
-    initial_lag_deg: AngleList = F((0.0, 0.0, 0.0, 0.0), "initial lag angle of each blade (one per blade)", "deg",
-                                   check="one per blade, in (-90, 90)")
+    initial_flap_deg: AngleList = F((), "initial flap angle of each blade, one per blade; empty: 0 for every "
+                                    "blade (on the droop stop at rest)", "deg",
+                                    check="empty or one per blade, in [droop_stop_deg, up_stop_deg]")
+    initial_lag_deg: AngleList = F((), "initial lag angle of each blade, one per blade; empty: 0 for every blade",
+                                   "deg", check="empty or one per blade, in (-90, 90)")
     controller_enabled: Bool = F(True, "run the flight controller (off: collective stays at the ground setting "
                                  "unless collective is 'fixed' or 'scheduled')")
 

@@ -2,12 +2,14 @@
 
 from .collective import (
     advance_ratio,
+    CollectiveLaw,
     collective_accel,
     collective_thrust_slope,
     thrust_coefficient,
 )
 from .command_filter import A_MAX_DEFAULT, speed_command_rate
 from .guidance import (
+    ThrustLaw,
     altitude_gains,
     blend_weight,
     soft_clip,
@@ -19,7 +21,9 @@ from .guidance import (
 from .schedules import altitude_command, ramp_constant_rate, smooth_step, spin_up_azimuth
 
 __all__ = [
+    "CollectiveLaw",
     "A_MAX_DEFAULT",
+    "ThrustLaw",
     "advance_ratio",
     "altitude_command",
     "altitude_gains",

@@ -15,8 +15,7 @@ a_lift = lift-curve slope per rad.
 Closed loop (derived in docs/control.md): with a quasi-static plant C_T = J_eff theta0,
     tau theta0_ddot + theta0_dot + K Omega (J_eff/J) theta0 = K Omega C_T*/J,
     omega_c = sqrt(K Omega g_J / tau),  zeta_c = 1 / (2 sqrt(K Omega g_J tau)),  g_J = J_eff / J.
-tau = 0.15 s, K = 0.15, Omega = 40 rad/s: g_J = 1 gives omega_c = 6.3 rad/s, zeta_c = 0.53; the hover inflow
-lag (g_J ~ 0.6) gives omega_c = 4.9 rad/s, zeta_c = 0.68.
+The values flown (tau, K) are the scenario's controller section; docs/control.md gives the resulting loop.
 
 Limits (soft stop + anti-windup) [ours]
 --------------------------------------
@@ -38,6 +37,7 @@ not monotonic in theta0 past blade stall; beyond the peak the law pushes the wro
 from __future__ import annotations
 
 import math
+from collections import namedtuple
 
 import numba
 
@@ -48,8 +48,9 @@ TAU_BRAKE = 0.025
 OMEGA_CT_MIN = 1.0
 """Below this rotor speed (rad/s, tip speed 5 m/s for R = 5 m) thrust_coefficient returns 0."""
 
-TAU_DEFAULT = 0.15
-K_DEFAULT = 0.15
+CollectiveLaw = namedtuple("CollectiveLaw", ["sigma", "a_lift", "K", "tau", "theta_min", "theta_max"])
+"""Parameters of ``collective_accel``: solidity sigma, lift-curve slope a_lift (1/rad), gain K, time constant
+tau (s), collective limits theta_min, theta_max (rad)."""
 
 
 @numba.njit(cache=True)
@@ -76,14 +77,13 @@ def advance_ratio(V_ip, Omega, R):
 
 
 @numba.njit(cache=True)
-def collective_accel(theta0, theta0_dot, C_T, C_T_cmd, mu, Omega, sigma, a_lift, K, tau,
-                     theta_min, theta_max):
-    """theta0_ddot (rad/s^2) of the collective law with soft stops.  Returns (theta0_ddot, flag),
-    flag = +1 upper limit active, -1 lower limit active, 0 free."""
-    J = collective_thrust_slope(mu, sigma, a_lift)
-    a = (K * Omega * (C_T_cmd - C_T) / J - theta0_dot) / tau
-    s_hi = (theta_max - theta0) / TAU_STOP - theta0_dot
-    s_lo = (theta0 - theta_min) / TAU_STOP + theta0_dot
+def collective_accel(theta0, theta0_dot, C_T, C_T_cmd, mu, Omega, law):
+    """theta0_ddot (rad/s^2) of the collective law with soft stops (law: CollectiveLaw).  Returns
+    (theta0_ddot, flag), flag = +1 upper limit active, -1 lower limit active, 0 free."""
+    J = collective_thrust_slope(mu, law.sigma, law.a_lift)
+    a = (law.K * Omega * (C_T_cmd - C_T) / J - theta0_dot) / law.tau
+    s_hi = (law.theta_max - theta0) / TAU_STOP - theta0_dot
+    s_lo = (theta0 - law.theta_min) / TAU_STOP + theta0_dot
     a_hi = s_hi / TAU_BRAKE - theta0_dot / TAU_STOP
     a_lo = -s_lo / TAU_BRAKE - theta0_dot / TAU_STOP
     if a > a_hi:

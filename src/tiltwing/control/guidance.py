@@ -34,13 +34,14 @@ Guards
   T_max + T_band; the output never leaves [T_min, T_max].
 
 Gains: altitude_gains(omega_n, zeta) -> (K_p = omega_n^2, K_v = 2 zeta omega_n), the error dynamics
-e_ddot + K_v e_dot + K_p e = 0 for a rigid point mass with perfect thrust.  Defaults and their reason in
-docs/control.md (omega_n = 2 rad/s, zeta = 0.9; K_u = 0.5 1/s).
+e_ddot + K_v e_dot + K_p e = 0 for a rigid point mass with perfect thrust.  The values flown are the
+scenario's (controller section of the configuration); their reasons are in docs/control.md.
 """
 
 from __future__ import annotations
 
 import math
+from collections import namedtuple
 
 import numba
 
@@ -49,9 +50,11 @@ from .schedules import _quintic, _quintic_integral
 DIVISOR_MIN = 0.05
 """Floor on cos(delta) and sin(delta) in the thrust laws."""
 
-OMEGA_N_DEFAULT = 2.0
-ZETA_DEFAULT = 0.9
-K_U_DEFAULT = 0.5
+ThrustLaw = namedtuple("ThrustLaw", ["M_total", "g", "K_p", "K_v", "K_u", "delta_a", "delta_b", "T_min", "T_max",
+                                     "T_band"])
+"""Parameters of ``thrust_command``: mass M_total (kg), gravity g (m/s^2), altitude gains K_p (1/s^2), K_v (1/s),
+speed gain K_u (1/s), the blend from the altitude law to the speed law over delta_a..delta_b (rad), and the
+limits T_min, T_max with the soft band T_band (N)."""
 
 
 @numba.njit(cache=True)
@@ -117,16 +120,15 @@ def soft_clip(x, lo, hi, band):
 
 
 @numba.njit(cache=True)
-def thrust_command(M_total, g, delta, yc, yc_dot, yc_ddot, y, y_dot, K_p, K_v,
-                   U_c, U_c_dot, u, K_u, F_aero_x, F_aero_z,
-                   delta_a, delta_b, T_min, T_max, T_band):
-    """Blended, limited thrust command.  Returns (T_star, T_raw, w): limited T* (N), unlimited blend (N),
-    speed-law weight w in [0, 1].  Use yc_dot = yc_ddot = 0 after the climb (altitude hold)."""
-    w = blend_weight(delta, delta_a, delta_b)
+def thrust_command(law, delta, yc, yc_dot, yc_ddot, y, y_dot, U_c, U_c_dot, u, F_aero_x, F_aero_z):
+    """Blended, limited thrust command (law: ThrustLaw).  Returns (T_star, T_raw, w): limited T* (N),
+    unlimited blend (N), speed-law weight w in [0, 1].  Use yc_dot = yc_ddot = 0 after the climb (altitude
+    hold)."""
+    w = blend_weight(delta, law.delta_a, law.delta_b)
     T_raw = 0.0
     if w < 1.0:
-        T_raw += (1.0 - w) * thrust_vertical(M_total, g, yc, yc_dot, yc_ddot, y, y_dot, K_p, K_v,
+        T_raw += (1.0 - w) * thrust_vertical(law.M_total, law.g, yc, yc_dot, yc_ddot, y, y_dot, law.K_p, law.K_v,
                                              F_aero_z, math.cos(delta))
     if w > 0.0:
-        T_raw += w * thrust_speed_hold(M_total, U_c, U_c_dot, u, K_u, F_aero_x, math.sin(delta))
-    return soft_clip(T_raw, T_min, T_max, T_band), T_raw, w
+        T_raw += w * thrust_speed_hold(law.M_total, U_c, U_c_dot, u, law.K_u, F_aero_x, math.sin(delta))
+    return soft_clip(T_raw, law.T_min, law.T_max, law.T_band), T_raw, w

@@ -1,6 +1,7 @@
 """The paper's 16-coordinate tilt-wing tree (AIAA 92-0487 section 2.1, figures 1-3; physics.md 2.1).
 
-Bodies and coordinates, in order (body i is moved by coordinate i):
+Bodies and coordinates in the default order ``by_blade`` (body i is moved by coordinate i; ``by_joint`` lists
+every flap link, then every pitch link, then every blade). The model finds them by name (layout.py):
 
     0 carriage     prismatic along inertial X     x (m)       massless intermediate body of the 2 translations
     1 fuselage L   prismatic along Z              z (m)       z = height of the fuselage centre of mass above
@@ -26,42 +27,38 @@ import numpy as np
 
 from .tree import Body, Tree, TreeModel
 
-COORDINATE_NAMES_FIXED = ["x", "z", "delta", "psi"]
+ORDERS = ("by_blade", "by_joint")
+"""Body orders the builder offers: blade by blade (flap link, pitch link, blade of blade 0, then blade 1, ...),
+or joint by joint (every flap link, then every pitch link, then every blade). Both list parents first; nothing
+downstream may depend on which is used (the model finds bodies and coordinates by name)."""
 
 
 def coordinate_names(n_blades: int) -> list[str]:
-    names = list(COORDINATE_NAMES_FIXED)
-    for k in range(n_blades):
-        names += [f"beta_{k}", f"theta_{k}", f"zeta_{k}"]
-    return names
+    """Coordinate names in the default (by_blade) order."""
+    return tiltwing_tree(TiltwingMassGeometry(n_blades=n_blades)).coordinate_names
 
 
 def body_names(n_blades: int) -> list[str]:
-    names = ["carriage", "fuselage", "wing", "hub"]
-    for k in range(n_blades):
-        names += [f"flap_link_{k}", f"pitch_link_{k}", f"blade_{k}"]
-    return names
+    """Body names in the default (by_blade) order."""
+    return tiltwing_tree(TiltwingMassGeometry(n_blades=n_blades)).body_names
 
 
 def index(name: str) -> int:
-    """Coordinate index of a fixed coordinate ('x', 'z', 'delta', 'psi')."""
-    return COORDINATE_NAMES_FIXED.index(name)
+    """Index of a fixed coordinate ('x', 'z', 'delta', 'psi') in the default order."""
+    return coordinate_names(1).index(name)
 
 
 def beta_index(k: int) -> int:
-    return 4 + 3 * k
+    """Index of blade k's flap coordinate in the default order (tests and benchmarks of the bare tree)."""
+    return coordinate_names(k + 1).index(f"beta_{k}")
 
 
 def theta_index(k: int) -> int:
-    return 5 + 3 * k
+    return coordinate_names(k + 1).index(f"theta_{k}")
 
 
 def zeta_index(k: int) -> int:
-    return 6 + 3 * k
-
-
-def blade_body(k: int) -> int:
-    return 6 + 3 * k
+    return coordinate_names(k + 1).index(f"zeta_{k}")
 
 
 @dataclass
@@ -95,29 +92,55 @@ def rot_z(a: float) -> np.ndarray:
     return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
 
 
-def build_tiltwing_tree(g: TiltwingMassGeometry) -> TreeModel:
+def build_tiltwing_tree(g: TiltwingMassGeometry, order: str = "by_blade") -> TreeModel:
     """Compile the tilt-wing tree of the module docstring from plain mass and geometry data."""
+    return tiltwing_tree(g, order).compile()
+
+
+def tiltwing_tree(g: TiltwingMassGeometry, order: str = "by_blade") -> Tree:
+    """The tilt-wing tree, named and not yet compiled: bodies and coordinates carry the names of the module
+    docstring, in the given order (ORDERS)."""
+    if order not in ORDERS:
+        raise ValueError(f"order must be one of {ORDERS}, got {order!r}")
     t = Tree()
-    t.add(Body("carriage", -1, "prismatic", (1.0, 0.0, 0.0)))
-    t.add(Body("fuselage", 0, "prismatic", (0.0, 0.0, 1.0), mass=g.fuselage_mass,
-               inertia=np.asarray(g.fuselage_inertia, float)))
-    t.add(Body("wing", 1, "revolute", (0.0, 1.0, 0.0), origin=(0.0, 0.0, g.pivot_height),
-               mass=g.wing_mass, com=tuple(g.wing_cm), inertia=np.asarray(g.wing_inertia, float)))
-    t.add(Body("hub", 2, "revolute", (0.0, 0.0, 1.0), origin=(0.0, 0.0, g.hub_distance), mass=g.hub_mass,
-               inertia=np.diag([g.hub_transverse_inertia, g.hub_transverse_inertia, g.hub_polar_inertia])))
+    t.add(Body("carriage", -1, "prismatic", (1.0, 0.0, 0.0), coordinate="x"))
+    fus = t.add(Body("fuselage", 0, "prismatic", (0.0, 0.0, 1.0), mass=g.fuselage_mass,
+                     inertia=np.asarray(g.fuselage_inertia, float), coordinate="z"))
+    wing = t.add(Body("wing", fus, "revolute", (0.0, 1.0, 0.0), origin=(0.0, 0.0, g.pivot_height),
+                      mass=g.wing_mass, com=tuple(g.wing_cm), inertia=np.asarray(g.wing_inertia, float),
+                      coordinate="delta"))
+    hub = t.add(Body("hub", wing, "revolute", (0.0, 0.0, 1.0), origin=(0.0, 0.0, g.hub_distance), mass=g.hub_mass,
+                     inertia=np.diag([g.hub_transverse_inertia, g.hub_transverse_inertia, g.hub_polar_inertia]),
+                     coordinate="psi"))
     li = g.link_inertia * np.eye(3)
-    for k in range(g.n_blades):
-        hub = 3
+    nb = g.n_blades
+
+    def flap_link(k):
         # joint frame of the flap hinge: e1 radial = Rz(pi + 2 pi k / n) X, so blade 0 points along -X
-        R0 = rot_z(math.pi + 2.0 * math.pi * k / g.n_blades)
-        flap = t.add(Body(f"flap_link_{k}", hub, "revolute", (0.0, -1.0, 0.0),
+        R0 = rot_z(math.pi + 2.0 * math.pi * k / nb)
+        return t.add(Body(f"flap_link_{k}", hub, "revolute", (0.0, -1.0, 0.0),
                           origin=tuple(R0 @ np.array([g.flap_hinge, 0.0, 0.0])), rotation=R0,
                           mass=g.flap_link_mass, com=(0.5 * (g.pitch_bearing - g.flap_hinge), 0.0, 0.0),
-                          inertia=li))
-        pitch = t.add(Body(f"pitch_link_{k}", flap, "revolute", (1.0, 0.0, 0.0),
-                           origin=(g.pitch_bearing - g.flap_hinge, 0.0, 0.0), mass=g.pitch_link_mass,
-                           com=(0.5 * (g.lag_hinge - g.pitch_bearing), 0.0, 0.0), inertia=li))
-        t.add(Body(f"blade_{k}", pitch, "revolute", (0.0, 0.0, -1.0),
-                   origin=(g.lag_hinge - g.pitch_bearing, 0.0, 0.0), mass=g.blade_mass,
-                   com=(g.blade_cm_radius - g.lag_hinge, 0.0, 0.0), inertia=np.diag(g.blade_inertia)))
-    return t.compile()
+                          inertia=li, coordinate=f"beta_{k}"))
+
+    def pitch_link(k, flap):
+        return t.add(Body(f"pitch_link_{k}", flap, "revolute", (1.0, 0.0, 0.0),
+                          origin=(g.pitch_bearing - g.flap_hinge, 0.0, 0.0), mass=g.pitch_link_mass,
+                          com=(0.5 * (g.lag_hinge - g.pitch_bearing), 0.0, 0.0), inertia=li,
+                          coordinate=f"theta_{k}"))
+
+    def blade(k, pitch):
+        return t.add(Body(f"blade_{k}", pitch, "revolute", (0.0, 0.0, -1.0),
+                          origin=(g.lag_hinge - g.pitch_bearing, 0.0, 0.0), mass=g.blade_mass,
+                          com=(g.blade_cm_radius - g.lag_hinge, 0.0, 0.0), inertia=np.diag(g.blade_inertia),
+                          coordinate=f"zeta_{k}"))
+
+    if order == "by_blade":
+        for k in range(nb):
+            blade(k, pitch_link(k, flap_link(k)))
+    else:
+        flaps = [flap_link(k) for k in range(nb)]
+        pitches = [pitch_link(k, flaps[k]) for k in range(nb)]
+        for k in range(nb):
+            blade(k, pitches[k])
+    return t

@@ -51,6 +51,7 @@ class Body:
     mass: float = 0.0  # kg
     com: tuple = (0.0, 0.0, 0.0)  # centre of mass in the body frame (m)
     inertia: np.ndarray = field(default_factory=lambda: np.zeros((3, 3)))  # about com, body frame (kg m^2)
+    coordinate: str = ""  # name of the joint coordinate that moves this body ("" = the body's name)
 
 
 class Tree:
@@ -83,6 +84,15 @@ class Tree:
         self.names[body.name] = len(self.bodies)
         self.bodies.append(body)
         return len(self.bodies) - 1
+
+    @property
+    def body_names(self) -> list[str]:
+        return [b.name for b in self.bodies]
+
+    @property
+    def coordinate_names(self) -> list[str]:
+        """Name of coordinate i (the joint of body i)."""
+        return [b.coordinate or b.name for b in self.bodies]
 
     def compile(self) -> TreeModel:
         b = self.bodies

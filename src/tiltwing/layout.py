@@ -1,0 +1,179 @@
+"""The layout of the assembled model: every body, coordinate, state block, input and output, by name.
+
+Built once by model.py from the named tree and from the state count each module declares, as MuJoCo's
+address arrays (``jnt_qposadr``, ``name2id``) and OpenFAST's per-module state declarations. Nothing else in
+the package writes a literal body, coordinate or state index: the compiled stages read ``Addresses`` (a
+namedtuple of ints and int arrays, the compiled face of the layout), Python reads ``Layout``.
+
+State vector (blocks in this order, offsets from the declared sizes):
+
+    y = [ q (n_q) | qdot (n_q) | aero (n_b n_p 4) | inflow (1) | control (2) ]
+
+    q, qdot   joint coordinates and rates, in the tree's body order (names: x, z, delta, psi, beta_k,
+              theta_k, zeta_k); units m, rad and m/s, rad/s
+    aero      Beddoes-Leishman section states of blade k, Gauss point j, state s at aero + 4 (k n_p + j) + s
+              (dimensionless angles; aero/section.py)
+    inflow    uniform induced velocity v0 (m/s; inflow/pitt_peters.py)
+    control   speed command U_c (m/s) and its rate U_c_dot (m/s^2) (control/command_filter.py)
+
+Plant inputs u (INPUTS): the accelerations of the driving constraints, rad/s^2 --
+``collective`` drives every blade's pitch theta_k, ``tilt`` the wing tilt delta, ``rotor`` the azimuth psi.
+A coordinate is free, clamped (a rig holds it: zero acceleration) or driven by one input (``Addresses.drive``).
+
+Outputs (OUTPUTS): the diagnostics of one evaluation, in ``Work.diag``; then the pitch-link moment of each
+blade. Their units are in results.py.
+"""
+
+from __future__ import annotations
+
+from collections import namedtuple
+from dataclasses import dataclass, field
+
+import numpy as np
+
+INPUTS = ("collective", "tilt", "rotor")
+Inputs = namedtuple("Inputs", INPUTS)
+IN = Inputs(*range(len(INPUTS)))
+"""Input addresses: IN.collective, IN.tilt, IN.rotor."""
+
+DRIVE_FREE, DRIVE_CLAMPED = -1, -2
+"""``Addresses.drive`` of a free coordinate and of one a rig clamps; >= 0 is the input that drives it."""
+
+OUTPUTS = (
+    # rotor
+    "thrust", "CT", "v0", "mu", "V_ax", "V_ip", "rotor_Fx", "rotor_Fz", "rotor_H",
+    # airframe and gear
+    "wing_lift", "wing_drag", "wing_alpha", "wing_V", "wing_Fx", "wing_Fz", "fus_Fx", "fus_Fz",
+    "gear_Fx", "gear_Fz",
+    # drives (Lagrange multipliers)
+    "tilt_torque", "shaft_torque", "rotor_power",
+    # flight control
+    "thrust_cmd", "thrust_raw", "CT_cmd", "speed_weight", "coll_limit", "theta0_ddot", "yc", "yc_dot",
+    "delta_sched", "psi_sched", "omega_sched", "phase",
+)
+Outputs = namedtuple("Outputs", OUTPUTS)
+OUT = Outputs(*range(len(OUTPUTS)))
+"""Output addresses in Work.diag: OUT.thrust, ... (compile-time constants in the kernels)."""
+N_OUT = len(OUTPUTS)
+PITCH_LINK_OUT = N_OUT
+"""Work.diag[PITCH_LINK_OUT + k] is the pitch-link moment of blade k."""
+
+#: declared state counts of the modules (aero: per section point; inflow: per rotor; control: the flight
+#: controller's speed-command filter)
+AERO_STATES_PER_POINT = 4
+INFLOW_STATES = 1
+CONTROL_STATES = 2
+
+Addresses = namedtuple(
+    "Addresses",
+    ["fuselage", "wing", "hub", "blade",  # bodies (blade: (n_b,) int64)
+     "x", "z", "tilt", "azimuth", "flap", "pitch", "lag",  # coordinates (flap, pitch, lag: (n_b,) int64)
+     "drive", "driven",  # (n_q,) int64: input per coordinate (DRIVE_*); 1 where driven or clamped
+     "q", "qdot", "aero", "inflow", "control", "n_y"],  # state block offsets and size
+)
+
+
+@dataclass(frozen=True)
+class Layout:
+    """Names, sizes and offsets of the assembled model (module docstring); ``addr`` is its compiled face."""
+
+    bodies: tuple
+    coordinates: tuple
+    n_blades: int
+    n_points: int
+    clamped: tuple = ()
+    section_radii: np.ndarray = field(default=None, compare=False)  #: Gauss point radii (m): the section axis
+    static_z: float = 0.0  #: z of the fuselage at rest on the gear (m): the origin of the altitude output
+    blocks: dict = field(default_factory=dict, compare=False)
+    addr: Addresses = field(default=None, compare=False)
+
+    @classmethod
+    def build(cls, bodies, coordinates, n_blades: int, n_points: int, clamped=(), section_radii=None,
+              static_z: float = 0.0) -> "Layout":
+        bodies, coordinates = tuple(bodies), tuple(coordinates)
+        nq = len(coordinates)
+        sizes = dict(q=nq, qdot=nq, aero=AERO_STATES_PER_POINT * n_blades * n_points, inflow=INFLOW_STATES,
+                     control=CONTROL_STATES)
+        blocks, start = {}, 0
+        for name, n in sizes.items():
+            blocks[name] = slice(start, start + n)
+            start += n
+        radii = np.zeros(n_points) if section_radii is None else np.asarray(section_radii, float)
+        lay = cls(bodies, coordinates, n_blades, n_points, tuple(clamped), radii, float(static_z), blocks)
+        object.__setattr__(lay, "addr", lay._addresses(start))
+        return lay
+
+    def body(self, name: str) -> int:
+        return _find(self.bodies, name, "body")
+
+    def coordinate(self, name: str) -> int:
+        return _find(self.coordinates, name, "coordinate")
+
+    def blade_coordinates(self, joint: str) -> np.ndarray:
+        """Indices of beta_k, theta_k or zeta_k for k = 0..n_b-1 (joint = 'beta', 'theta', 'zeta')."""
+        return np.array([self.coordinate(f"{joint}_{k}") for k in range(self.n_blades)], np.int64)
+
+    def q_index(self, name: str):
+        """Index of a coordinate by name, or the indices (n_b,) of a blade joint ('beta', 'theta', 'zeta')."""
+        if name in ("beta", "theta", "zeta"):
+            return self.blade_coordinates(name)
+        return self.coordinate(name)
+
+    def qdot_index(self, name: str):
+        """Index (or indices) in y of the rate of coordinate(s) ``name`` (as q_index)."""
+        return self.blocks["qdot"].start + self.q_index(name)
+
+    @property
+    def n_q(self) -> int:
+        return len(self.coordinates)
+
+    @property
+    def n_y(self) -> int:
+        return self.addr.n_y
+
+    @property
+    def n_diag(self) -> int:
+        return N_OUT + self.n_blades
+
+    def _addresses(self, n_y: int) -> Addresses:
+        nq = self.n_q
+        drive = np.full(nq, DRIVE_FREE, np.int64)
+        drive[self.blade_coordinates("theta")] = IN.collective
+        drive[self.coordinate("delta")] = IN.tilt
+        drive[self.coordinate("psi")] = IN.rotor
+        for name in self.clamped:
+            drive[self.coordinate(name)] = DRIVE_CLAMPED
+        b = self.blocks
+        return Addresses(
+            fuselage=self.body("fuselage"), wing=self.body("wing"), hub=self.body("hub"),
+            blade=np.array([self.body(f"blade_{k}") for k in range(self.n_blades)], np.int64),
+            x=self.coordinate("x"), z=self.coordinate("z"), tilt=self.coordinate("delta"),
+            azimuth=self.coordinate("psi"), flap=self.blade_coordinates("beta"),
+            pitch=self.blade_coordinates("theta"), lag=self.blade_coordinates("zeta"),
+            drive=drive, driven=(drive != DRIVE_FREE).astype(np.int64),
+            q=b["q"].start, qdot=b["qdot"].start, aero=b["aero"].start, inflow=b["inflow"].start,
+            control=b["control"].start, n_y=n_y)
+
+    def state_names(self) -> list[str]:
+        """A readable name for every component of y."""
+        names = list(self.coordinates) + [f"{c}_dot" for c in self.coordinates]
+        for k in range(self.n_blades):
+            for j in range(self.n_points):
+                names += [f"aero state {s} of blade {k} at point {j}" for s in range(AERO_STATES_PER_POINT)]
+        names += ["induced velocity v0", "speed command U_c", "speed command rate U_c_dot"]
+        return names
+
+    def output_names(self) -> list[str]:
+        return list(OUTPUTS) + [f"pitch_link_moment[{k}]" for k in range(self.n_blades)]
+
+    def aero_states(self, y: np.ndarray) -> np.ndarray:
+        """The aero block of y (..., n_y) as (..., n_b, n_p, 4), a view."""
+        a = y[..., self.blocks["aero"]]
+        return a.reshape(a.shape[:-1] + (self.n_blades, self.n_points, AERO_STATES_PER_POINT))
+
+
+def _find(names: tuple, name: str, what: str) -> int:
+    try:
+        return names.index(name)
+    except ValueError:
+        raise KeyError(f"no {what} named {name!r}; the model has {', '.join(names)}") from None
