@@ -64,6 +64,22 @@ def main():
     g = a.air.gravity_m_s2
     m_rest = g * a.flap_first_moment_kg_m
     print(f"- blade at rest on the droop stop: moment g S_beta = {m_rest:.0f} N m, sinks {m_rest / k * 1e3:.3f} mrad")
+    # impulsive section states (docs/theory.md section 3.3): T = k_tc K c / a, Beddoes' A1 b1 + A2 b2
+    ab = 0.3 * 0.14 + 0.7 * 0.53
+    ti = r.chord_m / a.air.speed_of_sound_m_s
+    k_tc = r.bl_time_constant_factor
+    tq, ta = [], []
+    for mach in (0.1, 0.3, 0.5, 0.6, 0.7):
+        bm = math.sqrt(1 - mach * mach)
+        ta.append(k_tc * ti / ((1 - mach) + math.pi * bm * mach * mach * ab))
+        tq.append(k_tc * ti / ((1 - mach) + 2 * math.pi * bm * mach * mach * ab))
+    print(f"- impulsive states, c = {r.chord_m:g} m, k_tc = {k_tc:g}, M = 0.1 / 0.3 / 0.5 / 0.6 / 0.7: T_a = "
+          + " / ".join(f"{x * 1e3:.2f}" for x in ta) + " ms, T_q = " + " / ".join(f"{x * 1e3:.2f}" for x in tq)
+          + f" ms; step / T_q at {STEP_S * 1e3:g} ms up to {STEP_S / min(tq):.2f}, at {MAX_STEP_S * 1e3:g} ms up to "
+          f"{MAX_STEP_S / min(tq):.2f} (RK4 real-axis limit 2.785)")
+    kz = a.landing_gear.stiffness_z_N_per_m
+    wg = math.sqrt(kz / a.total_mass_kg)
+    print(f"- gear, vertical: sqrt(k_z / M) = {wg:.1f} rad/s = {wg / (2 * math.pi):.2f} Hz")
     v75 = 0.75 * r.radius_m * om
     print(f"- Reynolds numbers (nu = {NU_AIR:g} m^2/s): rotor at 0.75 R in hover {v75 * r.chord_m / NU_AIR:.1e}; "
           f"wing at 200 kt {200 * 0.514444 * a.wing.chord_m / NU_AIR:.1e}")
