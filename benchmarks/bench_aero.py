@@ -25,20 +25,20 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "src"))
 
-from tiltwing.aero import bl_table, blade_element_loads, gauss_points, naca0012  # noqa: E402
-from tiltwing.aero.section import DEFAULT_BLEND_HI, DEFAULT_BLEND_LO  # noqa: E402
+from tiltwing.aero import (  # noqa: E402
+    DEFAULT_SECTION_OPTIONS, BladeKinematics, BladeLoads, RotorSections, airfoil_model, blade_element_loads,
+    gauss_points, naca0012,
+)
 
 
 @numba.njit(cache=True)
-def _repeat(n, R_blades, p_cm, v_cm, w_blade, v_air, pt_r, pt_twist, pt_weight, chord, rho, a_sound, blt, ta, tm, tcl,
-            tcd, tcm, tc, fade, lo, hi, x, xdot, F_out, M_out, sec_out):
+def _repeat(n, kin, v_air, sections, airfoil, opts, rho, a_sound, x, xdot, loads):
     s = 0.0
     for k in range(n):
         # perturb one input a little so nothing can be hoisted out of the loop
         v_air[2] = -10.0 - 1e-9 * k
-        blade_element_loads(R_blades, p_cm, v_cm, w_blade, v_air, pt_r, pt_twist, pt_weight, chord, rho, a_sound,
-                            blt, ta, tm, tcl, tcd, tcm, tc, fade, lo, hi, x, xdot, F_out, M_out, sec_out)
-        s += F_out[0, 2]
+        blade_element_loads(kin, v_air, sections, airfoil, opts, rho, a_sound, x, xdot, loads)
+        s += loads.F[0, 2]
     return s
 
 
@@ -73,9 +73,8 @@ def setup():
     F = np.zeros((nb, 3))
     Mo = np.zeros((nb, 3))
     sec = np.zeros((nb, npt, 8))
-    tab = naca0012()
-    return (R_blades, p_cm, v_cm, w_blade, v_air, pt_r, twist, w_pts, c, 1.225, 340.3, bl_table, *tab.arrays, 0.75,
-            1.0, DEFAULT_BLEND_LO, DEFAULT_BLEND_HI, x, xdot, F, Mo, sec)
+    return (BladeKinematics(R_blades, v_cm, w_blade), v_air, RotorSections(c, pt_r, twist, w_pts),
+            airfoil_model(naca0012()), DEFAULT_SECTION_OPTIONS, 1.225, 340.3, x, xdot, BladeLoads(F, Mo, sec))
 
 
 def main(write=True):
@@ -109,9 +108,10 @@ def main(write=True):
             "| what | us per call |\n|---|---|\n"
             f"| blade_element_loads, compiled loop | {compiled:.2f} |\n"
             f"| per section | {compiled / 32:.3f} |\n"
-            f"| the same call from Python (Numba dispatch of 26 arguments included) | {from_python:.2f} |\n\n"
+            f"| the same call from Python (Numba dispatch of 10 arguments, 5 of them namedtuples) | "
+            f"{from_python:.2f} |\n\n"
             "Target: under 5 us per call (compiled).  The aero kernels are compiled with `_nrt=False` (they "
-            "allocate nothing): with Numba's reference counting on, the 8 array arguments of every per-section "
+            "allocate nothing): with Numba's reference counting on, the array arguments of every per-section "
             "call cost about 16 atomic incref/decref calls and the same blade call took 6.5 us (measured while "
             "developing, same machine).  One section alone costs about 90 ns attached, 105 ns in the blend "
             "band (both branches and a table look-up) and 70 ns beyond it (table only).  The machine is "

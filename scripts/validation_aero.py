@@ -23,7 +23,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "src"))
 
-from tiltwing.aero import harmonic_pitch, make_bl_table, run_section  # noqa: E402
+from tiltwing.aero import bl_fit_report, harmonic_pitch, make_bl_table, naca0012, run_section  # noqa: E402
 
 DATA = ROOT / "docs" / "data" / "nasa_tm84245"
 FIG = ROOT / "docs" / "figures"
@@ -95,6 +95,24 @@ def table_all(options_sets):
     return "\n".join(lines)
 
 
+def fitted_constants():
+    """The Beddoes-Leishman constants fitted to the packaged Re = 5e6 table beside the tabulated M = 0.3 set."""
+    r = bl_fit_report(naca0012())[0]
+    t = make_bl_table()[0]
+    d = math.degrees
+    return "\n".join([
+        "constants fitted to the packaged NACA 0012 (Re = 5e6, M = 0 row) | tabulated (M = 0.3)",
+        f"C_Na0 {r['c_na0']:.4f} /rad | {t[10]:.4f};  alpha0 {d(r['alpha0']):.4f} deg | 0",
+        f"alpha1 {d(r['alpha1']):.3f} deg | {d(t[1]):.2f};  S1 {d(r['S1']):.3f} deg | {d(t[2]):.2f};  "
+        f"S2 {d(r['S2']):.3f} deg | {d(t[3]):.2f}",
+        f"K0 {r['K'][0]:.4f} | {t[4]};  K1 {r['K'][1]:.4f} | {t[5]};  K2 {r['K'][2]:.4f} | {t[6]}  "
+        f"(condition {r['K_condition']:.1f})",
+        f"C_D0 {r['cd0']:.4f} | {t[8]};  C_M0 {r['cm0']:.4f} | {t[9]}",
+        f"residuals: linear range RMS {r['linear_rms']:.2g} ({r['n_linear']} angles), normal force RMS "
+        f"{r['cn_rms']:.4f} ({r['n_separation']} angles)",
+    ])
+
+
 def theodorsen(k):
     from scipy.special import hankel2
 
@@ -109,7 +127,7 @@ def model_tf(k, M, A1, b1, A2, b2):
 def simulated_tf(k, M, bl, amp=0.5 * math.pi / 180, c=0.5, ppc=256):
     cycles = max(4, int(math.ceil(160 * k / (2 * math.pi))) + 2)
     m = harmonic_pitch(0.0, amp, k, M, c, cycles=cycles, points_per_cycle=ppc, a_sound=A_SOUND)
-    h = run_section(m.t, m.alpha, m.V, c, pitch_rate=m.pitch_rate, bl_table=bl)
+    h = run_section(m.t, m.alpha, m.V, c, pitch_rate=m.pitch_rate, constants=bl)
     t, y = m.t[-ppc - 1:-1], h.alpha_E[-ppc - 1:-1]
     H = 2j * np.mean((y - y.mean()) * np.exp(-1j * m.omega * t)) / amp
     return H / (1 + 1j * k)  # divide out the 3/4-chord factor: comparable with C(k)
@@ -129,7 +147,7 @@ def make_figures():
         M, k, mean, amp = frames()[frame]
         fig, axs = plt.subplots(1, 3, figsize=(13, 4.2))
         m, h, sl = simulate(frame)
-        m2, h2, _ = simulate(frame, bl_table=jones)
+        m2, h2, _ = simulate(frame, constants=jones)
         ad = np.degrees(h.alpha[sl])
         for ax, q, y, y2, lab in zip(axs, QUANTITIES, (h.C_L, h.C_D, h.C_M), (h2.C_L, h2.C_D, h2.C_M),
                                      ("$C_L$", "$C_D$", "$C_{M,c/4}$")):
@@ -215,11 +233,13 @@ def main(argv=None):
     p.add_argument("--no-figures", action="store_true")
     a = p.parse_args(argv)
     print(table_all([("default (Beddoes indicial constants, tc_factor 0.75)", {}),
-                     ("R.T. Jones indicial option", {"bl_table": make_bl_table(indicial="jones")})]))
+                     ("R.T. Jones indicial option", {"constants": make_bl_table(indicial="jones")}),
+                     ("constants fitted to the packaged static table (constants='fit')", {"constants": "fit"})]))
+    print("\n" + fitted_constants())
     print("\nsummary, C_L RMS: whole loop (default / tc_factor 1.0 / Jones) | upstroke, alpha <= 12 deg (default)")
     jones = make_bl_table(indicial="jones")
     for fr in (7019, 7021, 10303, 9221, 9110, 10022):
-        d, t1, jo = (errors(fr, **o)["cl"][0] for o in ({}, {"tc_factor": 1.0}, {"bl_table": jones}))
+        d, t1, jo = (errors(fr, **o)["cl"][0] for o in ({}, {"tc_factor": 1.0}, {"constants": jones}))
         up = errors(fr, alpha_max_deg=12.0, upstroke_only=True)
         print(f"{fr}: {d:.3f} / {t1:.3f} / {jo:.3f} | Cl {up['cl'][0]:.3f} Cd {up['cd'][0]:.3f} "
               f"Cm {up['cm'][0]:.3f} (n={up['cl'][3]})")

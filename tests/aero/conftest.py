@@ -2,8 +2,7 @@
 
 import pytest
 
-from tiltwing.aero import bl_table, naca0012
-from tiltwing.aero.section import DEFAULT_BLEND_HI, DEFAULT_BLEND_LO
+from tiltwing.aero import DEFAULT_SECTION_OPTIONS, airfoil_model, naca0012
 
 
 @pytest.fixture(scope="session")
@@ -13,5 +12,6 @@ def table():
 
 @pytest.fixture(scope="session")
 def kernel_args(table):
-    """Trailing arrays and settings of section_loads: (bl_table, 5 table arrays) and (tc, fade, lo, hi)."""
-    return (bl_table, *table.arrays), (0.75, 1.0, DEFAULT_BLEND_LO, DEFAULT_BLEND_HI)
+    """(Airfoil, SectionOptions) of section_loads: the packaged table with its tabulated constants, defaults
+    (tc 0.75, fade 1 m/s, blend 22 / 32 deg)."""
+    return airfoil_model(table), DEFAULT_SECTION_OPTIONS

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from tiltwing.aero import C_NA0_NACA0012, bl_at_mach, bl_table, make_bl_table
+from tiltwing.aero import C_NA0_NACA0012, airfoil_model, bl_at_mach, bl_table, lift_slope, make_bl_table
 from tiltwing.aero import bl_constants as blc
 
 D = math.pi / 180
@@ -36,6 +36,7 @@ def test_values_at_table_mach_numbers(M, alpha1, S1, S2, K0, K1, K2, eta):
     assert r[blc.COL_CD0] == 0.0064 and r[blc.COL_CM0] == -0.0037
     assert tuple(r[blc.COL_A1:blc.COL_B2 + 1]) == (0.3, 0.14, 0.7, 0.53)
     assert r[blc.COL_CNA0] == pytest.approx(6.3025, abs=1e-4)
+    assert r[blc.COL_ALPHA0] == 0.0  # symmetric section
 
 
 def test_interpolation_and_flat_extension():
@@ -48,8 +49,10 @@ def test_interpolation_and_flat_extension():
 
 
 def test_lift_slope_matches_packaged_table(table):
-    # the Sheldahl-Klimas Re=5e6 table is exactly cl = 0.110 alpha_deg for |alpha| <= 10 deg
-    assert blc.c_na0_from_table(table, 6.0) == pytest.approx(C_NA0_NACA0012, rel=1e-12)
+    # the Sheldahl-Klimas Re=5e6 table is exactly cl = 0.110 alpha_deg for |alpha| <= 10 deg: the least-squares
+    # slope over +-6 deg is C_NA0_NACA0012 to round-off, from the table and from its (tabulated) model alike
+    assert lift_slope(table) == pytest.approx(C_NA0_NACA0012, rel=1e-12)
+    assert lift_slope(airfoil_model(table)) == C_NA0_NACA0012
     assert C_NA0_NACA0012 == pytest.approx(6.3025, abs=1e-4)
 
 

@@ -6,12 +6,13 @@ import numpy as np
 import pytest
 from scipy.integrate import quad
 
-from tiltwing.aero import bl_table, blade_element_loads, gauss_points, section_loads, section_state_coefficients
-from tiltwing.aero.section import DEFAULT_BLEND_HI, DEFAULT_BLEND_LO
+from tiltwing.aero import (
+    DEFAULT_SECTION_OPTIONS as OPTS, BladeKinematics, BladeLoads, RotorSections, airfoil_model, blade_element_loads,
+    gauss_points, section_loads, section_state_coefficients,
+)
 
 D = math.pi / 180
 RHO, A, CHORD = 1.225, 340.3, 0.4
-OPTS = (0.75, 1.0, DEFAULT_BLEND_LO, DEFAULT_BLEND_HI)
 
 
 def test_gauss_points_integrate_polynomials_exactly():
@@ -61,9 +62,10 @@ def _section_world(r, R, w, p_cm, v_cm, table):
     e1 = R[:, 0]
     UT, UP, q = -W @ c, W @ ns, w @ e1
     lam, g = np.empty(4), np.empty(4)
-    section_state_coefficients(UT, UP, q, CHORD, A, bl_table, OPTS[0], OPTS[1], OPTS[3], lam, g)
+    airfoil = airfoil_model(table)
+    section_state_coefficients(UT, UP, q, CHORD, A, airfoil, OPTS, lam, g)
     x = -g / lam
-    FN, FC, M, *_ = section_loads(UT, UP, q, CHORD, RHO, A, x, np.empty(4), bl_table, *table.arrays, *OPTS)
+    FN, FC, M, *_ = section_loads(UT, UP, q, CHORD, RHO, A, airfoil, OPTS, x, np.empty(4))
     f = FN * ns + FC * c
     return f, np.cross(rw, f) + M * e1, x
 
@@ -81,8 +83,8 @@ def test_blade_integral_matches_scipy_quad(table):
         x[0, j] = _section_world(r[j], R, w, p_cm, v_cm, table)[2]
     xdot = np.zeros_like(x)
     F, Mo, sec = np.zeros((1, 3)), np.zeros((1, 3)), np.zeros((1, 8, 8))
-    blade_element_loads(R[None], p_cm[None], v_cm[None], w[None], V_AIR, pt_r, twist, wt, CHORD, RHO, A, bl_table,
-                        *table.arrays, *OPTS, x, xdot, F, Mo, sec)
+    blade_element_loads(BladeKinematics(R[None], v_cm[None], w[None]), V_AIR, RotorSections(CHORD, pt_r, twist, wt),
+                        airfoil_model(table), OPTS, RHO, A, x, xdot, BladeLoads(F, Mo, sec))
     # independent quadrature of the same section law (adaptive, tight).  The case keeps every section attached
     # (0 < alpha < 9 deg), above the fade speed (V > 18 m/s) and below M = 0.3 (tip 88 m/s), where the Mach
     # tables are flat: the integrand is then analytic in r and 8 Gauss points reach ~1e-9 relative.  (A section
@@ -119,6 +121,7 @@ def test_hover_signs_thrust_up_torque_against_rotation(table):
         pc[b] = R @ np.array([R_CM, 0, 0])
         vc[b] = np.cross(w, pc[b])
     x = np.zeros((nb, 8, 4))
+    airfoil = airfoil_model(table)
     # settle the states: the section equations are linear, x = -g / lam at each point
     for b in range(nb):
         for j in range(8):
@@ -128,11 +131,11 @@ def test_hover_signs_thrust_up_torque_against_rotation(table):
             c = Rb[b] @ [0, math.cos(tw), math.sin(tw)]
             ns = Rb[b] @ [0, -math.sin(tw), math.cos(tw)]
             lam, g = np.empty(4), np.empty(4)
-            section_state_coefficients(-Wv @ c, Wv @ ns, 0.0, CHORD, A, bl_table, 0.75, 1.0, DEFAULT_BLEND_HI, lam, g)
+            section_state_coefficients(-Wv @ c, Wv @ ns, 0.0, CHORD, A, airfoil, OPTS, lam, g)
             x[b, j] = -g / lam
     xdot, F, Mo, sec = np.zeros_like(x), np.zeros((nb, 3)), np.zeros((nb, 3)), np.zeros((nb, 8, 8))
-    blade_element_loads(Rb, pc, vc, wb, np.array([0, 0, -5.0]), pt_r, twist, wt, CHORD, RHO, A, bl_table,
-                        *table.arrays, *OPTS, x, xdot, F, Mo, sec)
+    blade_element_loads(BladeKinematics(Rb, vc, wb), np.array([0, 0, -5.0]), RotorSections(CHORD, pt_r, twist, wt),
+                        airfoil, OPTS, RHO, A, x, xdot, BladeLoads(F, Mo, sec))
     T = F[:, 2]
     assert np.all(T > 0) and np.allclose(T, T[0], rtol=1e-12)  # axisymmetric: every blade the same thrust
     Q = sum(np.cross(pc[b], F[b])[2] + Mo[b, 2] for b in range(nb))

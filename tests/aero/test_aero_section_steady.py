@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from tiltwing.aero import bl_table, run_section, run_section_uv, section_loads, section_state_coefficients
+from tiltwing.aero import run_section, run_section_uv, section_loads, section_state_coefficients
 from tiltwing.aero.section import DEFAULT_BLEND_HI, DEFAULT_BLEND_LO, smoothstep
 
 from aero_testutil import kirchhoff_cn
@@ -69,13 +69,13 @@ def test_steady_lift_and_drag_match_static_table_at_low_mach(alpha_deg, table):
 
 @pytest.mark.parametrize("alpha_deg", [33.0, 45.0, 90.0, 135.0, 175.0, 180.0, -33.0, -90.0, -150.0])
 def test_beyond_blend_is_exactly_the_static_table(alpha_deg, table, kernel_args):
-    arrays, opts = kernel_args
+    airfoil, opts = kernel_args
     a = alpha_deg * D
     V = 60.0
     x = np.array([0.3, 0.1, 0.01, 0.0])  # any states: the unsteady branch has zero weight here
     xd = np.zeros(4)
-    FN, FC, M, alpha, Vo, CN, CC, CM = section_loads(V * math.cos(a), V * math.sin(a), 0.3, 0.4, 1.225, A_SOUND, x,
-                                                     xd, *arrays, *opts)
+    FN, FC, M, alpha, Vo, CN, CC, CM = section_loads(V * math.cos(a), V * math.sin(a), 0.3, 0.4, 1.225, A_SOUND,
+                                                     airfoil, opts, x, xd)
     cl, cd, cm = table.lookup(a, V / A_SOUND)
     assert CN == pytest.approx(cl * math.cos(a) + cd * math.sin(a), abs=1e-12)
     assert CC == pytest.approx(cl * math.sin(a) - cd * math.cos(a), abs=1e-12)
@@ -95,21 +95,21 @@ def test_blend_weight_is_c1():
 
 
 def test_still_air_gives_finite_zeros(kernel_args):
-    arrays, opts = kernel_args
+    airfoil, opts = kernel_args
     x = np.array([2.0, 0.5, 0.1, 0.05])
     xd = np.full(4, np.nan)
-    out = section_loads(0.0, 0.0, 0.7, 0.4, 1.225, A_SOUND, x, xd, *arrays, *opts)
+    out = section_loads(0.0, 0.0, 0.7, 0.4, 1.225, A_SOUND, airfoil, opts, x, xd)
     assert out == (0.0,) * 8 and np.all(xd == 0.0)
     lam, g = np.full(4, np.nan), np.full(4, np.nan)
-    section_state_coefficients(0.0, 0.0, 0.7, 0.4, A_SOUND, bl_table, *opts[:2], opts[3], lam, g)
+    section_state_coefficients(0.0, 0.0, 0.7, 0.4, A_SOUND, airfoil, opts, lam, g)
     assert np.all(lam == 0.0) and np.all(g == 0.0)
     # NaN inputs are not hidden
-    assert math.isnan(section_loads(math.nan, 1.0, 0.0, 0.4, 1.225, A_SOUND, x, xd, *arrays, *opts)[0])
+    assert math.isnan(section_loads(math.nan, 1.0, 0.0, 0.4, 1.225, A_SOUND, airfoil, opts, x, xd)[0])
 
 
 def test_state_derivative_is_the_linear_equation(kernel_args):
     """section_loads' xdot equals lam x + g of section_state_coefficients (the driver integrates the latter)."""
-    arrays, opts = kernel_args
+    airfoil, opts = kernel_args
     rng = np.random.default_rng(3)
     for _ in range(200):
         V = rng.uniform(0.0, 3.0) if rng.random() < 0.3 else rng.uniform(0.0, 250.0)
@@ -118,9 +118,8 @@ def test_state_derivative_is_the_linear_equation(kernel_args):
         x = rng.normal(0.0, 1.0, 4)
         xd = np.empty(4)
         lam, g = np.empty(4), np.empty(4)
-        section_loads(V * math.cos(a), V * math.sin(a), rate, 0.4, 1.225, A_SOUND, x, xd, *arrays, *opts)
-        section_state_coefficients(V * math.cos(a), V * math.sin(a), rate, 0.4, A_SOUND, bl_table, opts[0], opts[1],
-                                   opts[3], lam, g)
+        section_loads(V * math.cos(a), V * math.sin(a), rate, 0.4, 1.225, A_SOUND, airfoil, opts, x, xd)
+        section_state_coefficients(V * math.cos(a), V * math.sin(a), rate, 0.4, A_SOUND, airfoil, opts, lam, g)
         assert np.allclose(xd, lam * x + g, rtol=1e-13, atol=1e-12)
         assert np.all(lam <= 0.0)  # every state is stable (or frozen)
 

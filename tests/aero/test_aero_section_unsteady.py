@@ -56,11 +56,11 @@ def test_step_in_alpha_piston_theory_and_indicial_rise(M, tc):
     assert h.alpha_E[-1] == pytest.approx(dalpha, rel=2e-3)
 
 
-def _harmonic(k, M, bl_table, amp=0.5 * D):
+def _harmonic(k, M, constants, amp=0.5 * D):
     ppc = 256
     cycles = max(4, int(math.ceil(160 * k / (2 * math.pi))) + 2)  # > 160 semichords: transients < 1e-9
     m = harmonic_pitch(0.0, amp, k, M, C, cycles=cycles, points_per_cycle=ppc, a_sound=A_SOUND)
-    h = run_section(m.t, m.alpha, m.V, C, pitch_rate=m.pitch_rate, bl_table=bl_table)
+    h = run_section(m.t, m.alpha, m.V, C, pitch_rate=m.pitch_rate, constants=constants)
     sl = slice(-ppc - 1, -1)
     return first_harmonic(m.t[sl], h.alpha_E[sl], m.omega) / amp  # alpha_E / alpha, complex
 

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from tiltwing.aero import AirfoilTable, fuselage_drag, wing_loads
+from tiltwing.aero import AirfoilTable, airfoil_model, fuselage_drag, wing_loads
 
 D = math.pi / 180
 RHO, S, CBAR = 1.225, 8.0, 1.2
@@ -14,7 +14,7 @@ RHO, S, CBAR = 1.225, 8.0, 1.2
 def _wing(c_hat, n_hat, W, table):
     F, M = np.zeros(3), np.zeros(3)
     out = wing_loads(np.asarray(c_hat, float), np.asarray(n_hat, float), np.asarray(W, float), RHO, S, CBAR,
-                     *table.arrays, F, M)
+                     airfoil_model(table, "naca0012"), F, M)
     return out, F, M
 
 

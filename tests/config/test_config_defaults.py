@@ -13,6 +13,7 @@ from tiltwing.config import (
     Aircraft,
     Scenario,
     aircraft_from_dict,
+    airfoil_table_path,
     check_compatible,
     default_aircraft_toml,
     default_scenario_toml,
@@ -115,7 +116,7 @@ def test_derived_blade_values_follow_the_rotor():
 
 def _modified_aircraft(tmp_path):
     table = tmp_path / "my_table.csv"
-    table.write_text("alpha_deg,cl,cd\n-180,0,0.02\n180,0,0.02\n")
+    table.write_text(airfoil_table_path("naca0012").read_text())  # a table the section model can use
     return aircraft_from_dict({"rotor": {"radius_m": 5.5, "twist_deg": -8, "apparent_mass": "corrected",
                                          "airfoil": "my_table.csv"},
                                "blade": {"cm_radius_m": 2.8, "inertia_kg_m2": [0.5, 70.0, 70.5]},
@@ -135,7 +136,7 @@ def test_round_trip(tmp_path):
 
 def test_relative_table_path_resolves_against_the_toml_folder(tmp_path, monkeypatch):
     (tmp_path / "tables").mkdir()
-    (tmp_path / "tables" / "foil.csv").write_text("alpha_deg,cl,cd\n0,0,0.01\n")
+    (tmp_path / "tables" / "foil.csv").write_text(airfoil_table_path("naca0012_re2e6").read_text())
     (tmp_path / "case").mkdir()
     (tmp_path / "case" / "a.toml").write_text('[wing]\nairfoil = "../tables/foil.csv"\n')
     monkeypatch.chdir(tmp_path / "tables")  # the working directory must not matter

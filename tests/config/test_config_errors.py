@@ -385,3 +385,37 @@ def test_unusable_path_is_a_config_error(path, words):
     text = str(info.value)
     assert p.kind == "file" and words in text
     assert all(line.isprintable() for line in text.splitlines())  # the NUL byte is shown escaped
+
+
+# ---- airfoil tables the section model cannot use ----------------------------------------------------------
+
+def _packaged_text() -> list[str]:
+    from tiltwing.config import airfoil_table_path
+
+    return airfoil_table_path("naca0012").read_text().splitlines()
+
+
+def _negative_drag_table(tmp_path):
+    """The packaged table with cd = -0.01 at 5 deg; returns its file name and that line's number."""
+    lines = _packaged_text()
+    i = lines.index("5,0.55,0.0076")
+    lines[i] = "5,0.55,-0.01"
+    (tmp_path / "neg.csv").write_text("\n".join(lines) + "\n")
+    return "neg.csv", i + 1
+
+
+def test_unusable_airfoil_table_names_the_field_the_file_the_line_and_the_reason(tmp_path):
+    name, line = _negative_drag_table(tmp_path)
+    (tmp_path / "short.csv").write_text("alpha_deg,cl,cd\n0,0,0.01\n")  # not a full circle
+    with pytest.raises(ConfigError) as info:
+        aircraft_from_dict({"rotor": {"airfoil": name}, "wing": {"airfoil": "short.csv"}}, source="case.toml",
+                           base_dir=tmp_path)
+    by_path = {p.path: p for p in info.value.problems}
+    assert set(by_path) == {"rotor.airfoil", "wing.airfoil"}
+    text = str(info.value)
+    rotor = next(ln for ln in text.splitlines() if "- rotor.airfoil" in ln)
+    assert f'rotor.airfoil = "{name}": expected an airfoil table the section model can use' in rotor
+    assert f"{tmp_path / name}: line {line}: Mach row 1 (M = 0), alpha = 5 deg: negative drag cd = -0.01" in rotor
+    wing = next(ln for ln in text.splitlines() if "- wing.airfoil" in ln)
+    assert "short.csv: line 2" in wing and "must start at -180 deg" in wing
+    assert pickle.loads(pickle.dumps(info.value)).problems == info.value.problems

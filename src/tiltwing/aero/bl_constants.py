@@ -27,9 +27,9 @@ direct part 1 - A1 - A2 = 0.5 (phi(0) = 1/2, incompressible).  Its circulatory f
 2.1 % and 1.3 deg of Theodorsen's C(k) for 0.01 <= k <= 2; the Beddoes fit is not (see docs/aerodynamics.md).
 
 Lift slope: C_Na(M) = C_Na0 / beta_M, beta_M = sqrt(1 - M^2).  C_Na0 = 6.3025 /rad = 0.110 /deg, the slope of the
-packaged Sheldahl-Klimas Re = 5e6 table, which is exactly linear (cl = 0.110 alpha_deg) for |alpha| <= 10 deg;
-``c_na0_from_table`` recomputes it by least squares for another table.  (Thin-airfoil theory's 2 pi = 6.283 is
-0.3 % lower.)
+packaged Sheldahl-Klimas Re = 5e6 table, which is exactly linear (cl = 0.110 alpha_deg) for |alpha| <= 10 deg
+(thin-airfoil theory's 2 pi = 6.283 is 0.3 % lower).  Zero-lift angle alpha0 = 0 (symmetric section).
+``tiltwing.aero.airfoil.fit_bl_constants`` builds the same table from another airfoil's static coefficients.
 
 Time-constant factor (argument ``tc_factor`` of the section kernel, not in this table): multiplies K_a T_I and
 K_q T_I.  Default 0.75 as in OpenFAST UnsteadyAero (and in Leishman's later papers); 1.0 is the original
@@ -37,8 +37,8 @@ Leishman-Nguyen 1990 value.  It changes only the decay rate of the impulsive (no
 initial value 4 dalpha / M.
 
 Layout of ``bl_table`` (rows = Mach points, ascending; columns by the COL_* indices below):
-    0 M, 1 alpha1 (rad), 2 S1 (rad), 3 S2 (rad), 4 K0, 5 K1, 6 K2, 7 eta, 8 C_D0, 9 C_M0, 10 C_Na0 (/rad),
-    11 A1, 12 b1, 13 A2, 14 b2
+    0 M, 1 alpha1 (rad, measured from alpha0), 2 S1 (rad), 3 S2 (rad), 4 K0, 5 K1, 6 K2, 7 eta, 8 C_D0, 9 C_M0,
+    10 C_Na0 (/rad), 11 A1, 12 b1, 13 A2, 14 b2, 15 alpha0 (rad, zero-lift angle)
 Units: SI (angles in rad).
 """
 
@@ -52,13 +52,13 @@ import numpy as np
 __all__ = [
     "MACH_POINTS", "DEFAULT_TIME_CONSTANT_FACTOR", "C_NA0_NACA0012", "N_COLS",
     "COL_MACH", "COL_ALPHA1", "COL_S1", "COL_S2", "COL_K0", "COL_K1", "COL_K2", "COL_ETA", "COL_CD0", "COL_CM0",
-    "COL_CNA0", "COL_A1", "COL_B1", "COL_A2", "COL_B2",
-    "make_bl_table", "bl_table", "bl_at_mach", "bl_bracket", "c_na0_from_table",
+    "COL_CNA0", "COL_A1", "COL_B1", "COL_A2", "COL_B2", "COL_ALPHA0",
+    "make_bl_table", "bl_table", "bl_at_mach", "bl_bracket", "tabulated_row",
 ]
 
 COL_MACH, COL_ALPHA1, COL_S1, COL_S2, COL_K0, COL_K1, COL_K2, COL_ETA, COL_CD0, COL_CM0 = range(10)
-COL_CNA0, COL_A1, COL_B1, COL_A2, COL_B2 = range(10, 15)
-N_COLS = 15
+COL_CNA0, COL_A1, COL_B1, COL_A2, COL_B2, COL_ALPHA0 = range(10, 16)
+N_COLS = 16
 
 MACH_POINTS = (0.3, 0.4, 0.5, 0.6, 0.7)
 _ALPHA1_DEG = (15.25, 12.5, 10.5, 8.5, 5.6)
@@ -86,7 +86,7 @@ INDICIAL = {
 
 def make_bl_table(c_na0: float = C_NA0_NACA0012, cd0: float = CD0_NACA0012, cm0: float = CM0_NACA0012,
                   indicial: str | tuple = "beddoes") -> np.ndarray:
-    """Build the (5, N_COLS) float64 Beddoes-Leishman table (module docstring) -- build time, numpy.
+    """Build the (5, N_COLS) float64 NACA 0012 Beddoes-Leishman table (module docstring) -- build time, numpy.
 
     indicial: "beddoes" (default, A1=0.3 b1=0.14 A2=0.7 b2=0.53), "jones", or a tuple (A1, b1, A2, b2).
     """
@@ -119,6 +119,7 @@ def make_bl_table(c_na0: float = C_NA0_NACA0012, cd0: float = CD0_NACA0012, cm0:
         t[i, COL_B1] = b1
         t[i, COL_A2] = A2
         t[i, COL_B2] = b2
+        t[i, COL_ALPHA0] = 0.0
     return np.ascontiguousarray(t)
 
 
@@ -126,12 +127,12 @@ bl_table = make_bl_table()
 """The default table: NACA 0012, Beddoes indicial constants, C_Na0 = 6.3025 /rad, C_D0 = 0.0064."""
 
 
-def c_na0_from_table(table, alpha_max_deg: float = 6.0, row: int = 0) -> float:
-    """Least-squares slope (through the origin) of cl(alpha) over |alpha| <= alpha_max_deg, /rad."""
-    a = table.alpha
-    sel = np.abs(a) <= math.radians(alpha_max_deg) + 1e-12
-    x, y = a[sel], table.cl[row, sel]
-    return float(np.dot(x, y) / np.dot(x, x))
+def tabulated_row(M: float) -> np.ndarray:
+    """The default table's row at Mach M (N_COLS,), linear in Mach and held beyond 0.3 / 0.7 as the kernel reads
+    it (numpy, build time)."""
+    row = np.array([np.interp(M, bl_table[:, COL_MACH], bl_table[:, c]) for c in range(N_COLS)])
+    row[COL_MACH] = M
+    return row
 
 
 @numba.njit(cache=True, _nrt=False)

@@ -17,8 +17,17 @@ chord) with twist tw_j and weight w_j (m):
     F_out = R F_b,  M_out = R M_b                         world (N, N m)
 
 The section frame of each point is a constant rotation of the blade frame (twist about e1), so nothing is
-precomputed per call; the twist's cosine and sine are evaluated in place.  sec_out[b, j] =
-(alpha, V, C_N, C_C, C_M, F_N, F_C, M).
+precomputed per call; the twist's cosine and sine are evaluated in place.
+
+Arguments (namedtuples of C-contiguous float64 arrays and floats):
+    kin      = BladeKinematics(R (nb,3,3) blade frame -> world, v (nb,3) CM velocity m/s, w (nb,3) rad/s; world)
+    sections = RotorSections(chord m (float), r (n,3) m from the blade CM in the blade frame, twist (n,) rad,
+                             weight (n,) m)
+    airfoil  = tiltwing.aero.airfoil.Airfoil (Beddoes-Leishman constants + static table), opts = SectionOptions
+    loads    = BladeLoads(F (nb,3) N, M (nb,3) N m, sec (nb,n,8)), written;
+    x, xdot: (nb, n, 4) section states and their derivatives (xdot written).
+sec[b, j] = (alpha, V, C_N, C_C, C_M, F_N, F_C, M).  The blade CM positions are not needed: the couple is taken
+about the CM itself.
 
 Gauss points: ``gauss_points(r_root, r_tip, n)`` maps the n-point Gauss-Legendre rule on [-1, 1] to the
 aerodynamic span [r_root, r_tip] (m), weights in m (they sum to r_tip - r_root); exact for polynomials of degree
@@ -30,13 +39,22 @@ Units: SI (m, m/s, rad, N, N m).
 from __future__ import annotations
 
 import math
+from collections import namedtuple
 
 import numba
 import numpy as np
 
 from .section import section_loads
 
-__all__ = ["gauss_points", "blade_element_loads"]
+__all__ = ["gauss_points", "blade_element_loads", "RotorSections", "BladeKinematics", "BladeLoads"]
+
+RotorSections = namedtuple("RotorSections", ["chord", "r", "twist", "weight"])
+"""The blade's aerodynamic sections: chord (m, float), r (n,3) m from the blade CM in the blade frame, twist (n,)
+rad, weight (n,) m (Gauss weights)."""
+BladeKinematics = namedtuple("BladeKinematics", ["R", "v", "w"])
+"""Rigid-blade motion, world: R (nb,3,3) blade frame -> world, v (nb,3) CM velocity m/s, w (nb,3) rad/s."""
+BladeLoads = namedtuple("BladeLoads", ["F", "M", "sec"])
+"""Outputs: F (nb,3) N and M (nb,3) N m about each blade CM (world), sec (nb,n,8) per-section values."""
 
 
 def gauss_points(r_root: float, r_tip: float, n: int = 8) -> tuple[np.ndarray, np.ndarray]:
@@ -50,14 +68,19 @@ def gauss_points(r_root: float, r_tip: float, n: int = 8) -> tuple[np.ndarray, n
 
 
 @numba.njit(cache=True, _nrt=False)
-def blade_element_loads(R_blades, p_cm, v_cm, w_blade, v_air, pt_r, pt_twist, pt_weight, chord, rho, a_sound,
-                        bl_table, tab_alpha, tab_mach, tab_cl, tab_cd, tab_cm, tc_factor, fade_speed, blend_lo,
-                        blend_hi, x, xdot, F_out, M_out, sec_out):
-    """Force F_out (nb,3) [N] and couple about each blade CM M_out (nb,3) [N m], world; writes xdot, sec_out.
-
-    p_cm is part of the contract (blade CM positions) but the loads need only velocities: the couple is
-    taken about the CM itself.
-    """
+def blade_element_loads(kin, v_air, sections, airfoil, opts, rho, a_sound, x, xdot, loads):
+    """Force loads.F (nb,3) [N] and couple about each blade CM loads.M (nb,3) [N m], world; writes xdot and
+    loads.sec (module docstring)."""
+    R_blades = kin.R
+    v_cm = kin.v
+    w_blade = kin.w
+    pt_r = sections.r
+    pt_twist = sections.twist
+    pt_weight = sections.weight
+    chord = sections.chord
+    F_out = loads.F
+    M_out = loads.M
+    sec_out = loads.sec
     nb = R_blades.shape[0]
     npt = pt_r.shape[0]
     for b in range(nb):
@@ -103,9 +126,8 @@ def blade_element_loads(R_blades, p_cm, v_cm, w_blade, v_air, pt_r, pt_twist, pt
             # chord c = (0, ct, st), normal n = (0, -st, ct) in the blade frame
             U_T = -(ct * Wp2 + st * Wp3)
             U_P = -st * Wp2 + ct * Wp3
-            FN, FC, MM, alpha, V, CN, CC, CM = section_loads(
-                U_T, U_P, pitch_rate, chord, rho, a_sound, x[b, j], xdot[b, j], bl_table, tab_alpha, tab_mach,
-                tab_cl, tab_cd, tab_cm, tc_factor, fade_speed, blend_lo, blend_hi)
+            FN, FC, MM, alpha, V, CN, CC, CM = section_loads(U_T, U_P, pitch_rate, chord, rho, a_sound, airfoil,
+                                                             opts, x[b, j], xdot[b, j])
             so = sec_out[b, j]
             so[0] = alpha
             so[1] = V

@@ -29,9 +29,10 @@ from dataclasses import dataclass
 import numba
 import numpy as np
 
-from .bl_constants import DEFAULT_TIME_CONSTANT_FACTOR, bl_table as _default_bl_table
+from .airfoil import airfoil_model
+from .bl_constants import DEFAULT_TIME_CONSTANT_FACTOR
 from .section import (
-    DEFAULT_BLEND_HI, DEFAULT_BLEND_LO, DEFAULT_FADE_SPEED, effective_angle, section_loads,
+    DEFAULT_BLEND_HI, DEFAULT_BLEND_LO, DEFAULT_FADE_SPEED, SectionOptions, effective_angle, section_loads,
     section_state_coefficients,
 )
 from .tables import AirfoilTable, naca0012
@@ -41,13 +42,12 @@ __all__ = ["SectionHistory", "HarmonicPitch", "run_section", "run_section_uv", "
 
 
 @numba.njit(cache=True)
-def integrate_section_history(t, U_T, U_P, pitch_rate, chord, rho, a_sound, x0, bl_table, tab_alpha, tab_mach,
-                              tab_cl, tab_cd, tab_cm, tc_factor, fade_speed, blend_lo, blend_hi, work, states_out,
+def integrate_section_history(t, U_T, U_P, pitch_rate, chord, rho, a_sound, x0, airfoil, opts, work, states_out,
                               sec_out, alpha_E_out):
     """Exact exponential (first-order-hold) integration of the section states over the samples t (module doc).
 
-    work (5, 4) scratch; states_out (n, 4); sec_out (n, 8) = (F_N, F_C, M, alpha, V, C_N, C_C, C_M);
-    alpha_E_out (n,).
+    airfoil: ``Airfoil``; opts: ``SectionOptions``; work (5, 4) scratch; states_out (n, 4); sec_out (n, 8) =
+    (F_N, F_C, M, alpha, V, C_N, C_C, C_M); alpha_E_out (n,).
     """
     n = t.shape[0]
     lam0 = work[0]
@@ -57,18 +57,15 @@ def integrate_section_history(t, U_T, U_P, pitch_rate, chord, rho, a_sound, x0, 
     xdot = work[4]
     for k in range(4):
         states_out[0, k] = x0[k]
-    section_state_coefficients(U_T[0], U_P[0], pitch_rate[0], chord, a_sound, bl_table, tc_factor, fade_speed,
-                               blend_hi, lam0, g0)
-    r = section_loads(U_T[0], U_P[0], pitch_rate[0], chord, rho, a_sound, states_out[0], xdot, bl_table,
-                      tab_alpha, tab_mach, tab_cl, tab_cd, tab_cm, tc_factor, fade_speed, blend_lo, blend_hi)
+    section_state_coefficients(U_T[0], U_P[0], pitch_rate[0], chord, a_sound, airfoil, opts, lam0, g0)
+    r = section_loads(U_T[0], U_P[0], pitch_rate[0], chord, rho, a_sound, airfoil, opts, states_out[0], xdot)
     for m in range(8):
         sec_out[0, m] = r[m]
-    alpha_E_out[0] = effective_angle(U_T[0], U_P[0], pitch_rate[0], chord, a_sound, states_out[0], bl_table,
-                                     blend_hi)
+    alpha_E_out[0] = effective_angle(U_T[0], U_P[0], pitch_rate[0], chord, a_sound, airfoil, opts, states_out[0])
     for i in range(n - 1):
         h = t[i + 1] - t[i]
-        section_state_coefficients(U_T[i + 1], U_P[i + 1], pitch_rate[i + 1], chord, a_sound, bl_table, tc_factor,
-                                   fade_speed, blend_hi, lam1, g1)
+        section_state_coefficients(U_T[i + 1], U_P[i + 1], pitch_rate[i + 1], chord, a_sound, airfoil, opts, lam1,
+                                   g1)
         for k in range(4):
             lam = 0.5 * (lam0[k] + lam1[k])
             z = lam * h
@@ -83,13 +80,12 @@ def integrate_section_history(t, U_T, U_P, pitch_rate, chord, rho, a_sound, x0, 
             states_out[i + 1, k] = E * states_out[i, k] + g0[k] * phi1 + (g1[k] - g0[k]) * phi2
             lam0[k] = lam1[k]
             g0[k] = g1[k]
-        r = section_loads(U_T[i + 1], U_P[i + 1], pitch_rate[i + 1], chord, rho, a_sound, states_out[i + 1], xdot,
-                          bl_table, tab_alpha, tab_mach, tab_cl, tab_cd, tab_cm, tc_factor, fade_speed, blend_lo,
-                          blend_hi)
+        r = section_loads(U_T[i + 1], U_P[i + 1], pitch_rate[i + 1], chord, rho, a_sound, airfoil, opts,
+                          states_out[i + 1], xdot)
         for m in range(8):
             sec_out[i + 1, m] = r[m]
-        alpha_E_out[i + 1] = effective_angle(U_T[i + 1], U_P[i + 1], pitch_rate[i + 1], chord, a_sound,
-                                             states_out[i + 1], bl_table, blend_hi)
+        alpha_E_out[i + 1] = effective_angle(U_T[i + 1], U_P[i + 1], pitch_rate[i + 1], chord, a_sound, airfoil,
+                                             opts, states_out[i + 1])
 
 
 @dataclass(frozen=True)
@@ -141,7 +137,7 @@ def harmonic_pitch(mean, amplitude, k, mach, chord, cycles=6, points_per_cycle=4
 
 def _options(options):
     opts = dict(tc_factor=DEFAULT_TIME_CONSTANT_FACTOR, fade_speed=DEFAULT_FADE_SPEED, blend_lo=DEFAULT_BLEND_LO,
-                blend_hi=DEFAULT_BLEND_HI, bl_table=None, table=None, x0=None)
+                blend_hi=DEFAULT_BLEND_HI, bl_table=None, constants="auto", table=None, x0=None)
     if "time_constant_factor" in options:  # the long name of tc_factor
         if "tc_factor" in options:
             raise TypeError("give tc_factor or time_constant_factor, not both")
@@ -151,13 +147,15 @@ def _options(options):
     if unknown:
         raise TypeError(f"unknown option(s) {sorted(unknown)}; known: {sorted(opts)}")
     opts.update(options)
-    if opts["bl_table"] is None:
-        opts["bl_table"] = _default_bl_table
     if opts["table"] is None:
         opts["table"] = naca0012()
     if not isinstance(opts["table"], AirfoilTable):
         raise TypeError("option 'table' must be an AirfoilTable")
-    return opts
+    if opts["bl_table"] is not None:  # the older name of an explicit constants array
+        opts["constants"] = opts["bl_table"]
+    airfoil = airfoil_model(opts["table"], opts["constants"])
+    section = SectionOptions(*(float(opts[k]) for k in SectionOptions._fields))
+    return opts, airfoil, section
 
 
 def run_section_uv(t, U_T, U_P, chord, a_sound=340.3, rho=1.225, pitch_rate=0.0, **options) -> SectionHistory:
@@ -169,17 +167,14 @@ def run_section_uv(t, U_T, U_P, chord, a_sound=340.3, rho=1.225, pitch_rate=0.0,
     U_T = np.ascontiguousarray(np.broadcast_to(np.asarray(U_T, dtype=np.float64), (n,)))
     U_P = np.ascontiguousarray(np.broadcast_to(np.asarray(U_P, dtype=np.float64), (n,)))
     rate = np.ascontiguousarray(np.broadcast_to(np.asarray(pitch_rate, dtype=np.float64), (n,)))
-    o = _options(options)
-    tab = o["table"]
+    o, airfoil, section = _options(options)
     x0 = np.zeros(4) if o["x0"] is None else np.ascontiguousarray(o["x0"], dtype=np.float64).reshape(4)
     states = np.empty((n, 4))
     sec = np.empty((n, 8))
     aE = np.empty(n)
     work = np.zeros((5, 4))
-    integrate_section_history(t, U_T, U_P, rate, float(chord), float(rho), float(a_sound), x0,
-                              np.ascontiguousarray(o["bl_table"], dtype=np.float64), *tab.arrays,
-                              float(o["tc_factor"]), float(o["fade_speed"]), float(o["blend_lo"]),
-                              float(o["blend_hi"]), work, states, sec, aE)
+    integrate_section_history(t, U_T, U_P, rate, float(chord), float(rho), float(a_sound), x0, airfoil, section,
+                              work, states, sec, aE)
     alpha = sec[:, 3]
     CN, CC = sec[:, 5], sec[:, 6]
     ca, sa = np.cos(alpha), np.sin(alpha)
@@ -193,8 +188,10 @@ def run_section(t, alpha, V, chord, a_sound=340.3, rho=1.225, pitch_rate=None, *
 
     pitch_rate: rad/s (array or scalar); default d(alpha)/dt (pitching airfoil).  Options: tc_factor (0.75; also
     accepted as time_constant_factor),
-    fade_speed (1 m/s), blend_lo / blend_hi (22 / 32 deg, in rad), bl_table (bl_constants.bl_table), table
-    (AirfoilTable, default naca0012()), x0 (initial states, default 0).
+    fade_speed (1 m/s), blend_lo / blend_hi (22 / 32 deg, in rad), table (AirfoilTable, default naca0012()),
+    constants (Beddoes-Leishman constants for ``airfoil_model``: "auto" (default: the tabulated NACA 0012 set for
+    the packaged tables, fitted to any other), "naca0012", "fit" or an array), bl_table (an array, same as
+    constants=array), x0 (initial states, default 0).
     """
     t = np.asarray(t, dtype=np.float64)
     alpha = np.broadcast_to(np.asarray(alpha, dtype=np.float64), t.shape)

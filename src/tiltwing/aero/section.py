@@ -2,7 +2,9 @@
 
 Inputs (docs/architecture.md, section frame): U_T (m/s, > 0 when the air comes from the leading edge), U_P (m/s,
 > 0 when it comes from below), pitch_rate (rad/s, section rotation rate about +e1, nose-up > 0), chord c (m),
-rho (kg/m^3), a (speed of sound, m/s).  alpha = atan2(U_P, U_T) in (-pi, pi], V = sqrt(U_T^2 + U_P^2),
+rho (kg/m^3), a (speed of sound, m/s); ``airfoil`` (``tiltwing.aero.airfoil.Airfoil``: the Beddoes-Leishman
+constants ``bl`` by Mach and the static table) and ``opts`` (``SectionOptions``: tc_factor, fade_speed,
+blend_lo, blend_hi).  alpha = atan2(U_P, U_T) in (-pi, pi], V = sqrt(U_T^2 + U_P^2),
 M = min(V/a, 0.95), beta^2 = 1 - M^2.  Outputs per unit span, about the quarter chord: F_N (N/m, along +n_s),
 F_C (N/m, along +c, toward the leading edge), M (N m/m, about +e1, nose-up).
 
@@ -27,14 +29,21 @@ F_C (N/m, along +c, toward the leading edge), M (N m/m, about +e1, nose-up).
 
 3. Attached-flow normal force, moment and effective angle
     alpha_E = A0 (a_in + r_in c/(2V)) + beta^2 (A1 b1 xi1 + A2 b2 xi2),   A0 = 1 - A1 - A2 (0 for Beddoes' fit)
-    C_N^C   = C_Na alpha_E,  C_Na = C_Na0 / beta
+    C_N^C   = C_Na (alpha_E - alpha0),  C_Na = C_Na0 / beta
+   alpha0 (rad, column COL_ALPHA0 of the constants) is the zero-lift angle of a cambered section, negative for
+   positive camber (Leishman, Principles of Helicopter Aerodynamics, 2nd ed., ch. 8); 0 for the symmetric
+   NACA 0012, for which every formula below reduces to the symmetric one exactly.  The states still see the
+   geometric angle: the lag acts on alpha_E, the camber only shifts where the circulation is zero.
     impulsive, in force units (= 1/2 rho V^2 c times physics.md's (4/M) x3' + (1/M) x4'):
     F_N^Ia  = 2 rho a V c x3'            F_N^Iq = (1/2) rho a c^2 eta4'
 
-4. Static-stall (Kirchhoff) correction at f = f(alpha_E) (physics.md 3.4, Leishman & Beddoes 1989)
-    f = 1 - 0.3 exp((|alpha_E| - alpha1)/S1)   (|alpha_E| <= alpha1),   0.04 + 0.66 exp((alpha1 - |alpha_E|)/S2)
-    C_N^f = C_Na ((1 + sqrt f)/2)^2 alpha_E
-    C_C^f = eta C_Na alpha_E^2 sqrt f
+4. Static-stall (Kirchhoff) correction at f = f(|alpha_E - alpha0|) (physics.md 3.4, Leishman & Beddoes 1989)
+    f = 1 - 0.3 exp((|alpha_E - alpha0| - alpha1)/S1)   (|alpha_E - alpha0| <= alpha1),
+        0.04 + 0.66 exp((alpha1 - |alpha_E - alpha0|)/S2)   (beyond; alpha1 is measured from alpha0)
+    C_N^f = C_Na ((1 + sqrt f)/2)^2 (alpha_E - alpha0)
+    C_C^f = eta C_Na (alpha_E - alpha0) alpha_E sqrt f      (= eta C_N^C tan alpha_E to first order: the potential
+            lift is normal to the flow, so its chordwise part is C_N tan alpha; zero at alpha_E = alpha0, where
+            the steady lift vanishes; eta C_Na alpha_E^2 sqrt f for alpha0 = 0)
     C_M^f = [K0 + K1 (1 - f) + K2 sin(pi f^2)] C_N^f + C_M0              [C_N^f here, see docs/aerodynamics.md]
     profile drag C_D0 along the relative wind (C_D = C_N sin a - C_C cos a + C_D0 of physics.md 3.4):
     F_N^bl = q_c (C_N^f + C_D0 sin a) + F_N^Ia + F_N^Iq,     q_c = (1/2) rho V^2 c
@@ -72,19 +81,20 @@ Units: SI (m, s, rad, N, kg/m^3).
 from __future__ import annotations
 
 import math
+from collections import namedtuple
 
 import numba
 
 from .bl_constants import (
-    COL_A1, COL_A2, COL_ALPHA1, COL_B1, COL_B2, COL_CD0, COL_CM0, COL_CNA0, COL_ETA, COL_K0, COL_K1, COL_K2,
-    COL_S1, COL_S2, bl_bracket,
+    COL_A1, COL_A2, COL_ALPHA0, COL_ALPHA1, COL_B1, COL_B2, COL_CD0, COL_CM0, COL_CNA0, COL_ETA, COL_K0, COL_K1,
+    COL_K2, COL_S1, COL_S2, DEFAULT_TIME_CONSTANT_FACTOR, bl_bracket,
 )
 from .tables import table_lookup
 
 __all__ = [
-    "M_MAX", "V_EPS", "DEFAULT_FADE_SPEED", "DEFAULT_BLEND_LO", "DEFAULT_BLEND_HI",
-    "section_loads", "section_state_coefficients", "effective_angle", "kirchhoff_separation_point",
-    "smoothstep", "attached_range_input", "leishman_nguyen_time_constants",
+    "M_MAX", "V_EPS", "DEFAULT_FADE_SPEED", "DEFAULT_BLEND_LO", "DEFAULT_BLEND_HI", "SectionOptions",
+    "DEFAULT_SECTION_OPTIONS", "section_loads", "section_state_coefficients", "effective_angle",
+    "kirchhoff_separation_point", "smoothstep", "attached_range_input", "leishman_nguyen_time_constants",
 ]
 
 M_MAX = 0.95
@@ -97,6 +107,13 @@ HOLD_FRACTION = 1e-3
 with the loads (module docstring, item 6)."""
 DEFAULT_BLEND_LO = math.radians(22.0)
 DEFAULT_BLEND_HI = math.radians(32.0)
+
+SectionOptions = namedtuple("SectionOptions", ["tc_factor", "fade_speed", "blend_lo", "blend_hi"])
+"""Model settings of the section kernels (floats): tc_factor (factor on K_a T_I and K_q T_I), fade_speed (m/s),
+blend_lo, blend_hi (rad).  Module docstring, items 1, 2, 5 and 6."""
+
+DEFAULT_SECTION_OPTIONS = SectionOptions(DEFAULT_TIME_CONSTANT_FACTOR, DEFAULT_FADE_SPEED, DEFAULT_BLEND_LO,
+                                         DEFAULT_BLEND_HI)
 
 _HALF_PI = 0.5 * math.pi
 _AB34 = 1.5 * 0.25 - 0.5 * 0.1
@@ -196,8 +213,7 @@ def _state_equation(U_T, U_P, pitch_rate, chord, a_sound, bl_table, tc_factor, f
 
 
 @numba.njit(cache=True, _nrt=False)
-def section_state_coefficients(U_T, U_P, pitch_rate, chord, a_sound, bl_table, tc_factor, fade_speed, blend_hi,
-                               lam, g):
+def section_state_coefficients(U_T, U_P, pitch_rate, chord, a_sound, airfoil, opts, lam, g):
     """Write lam (4,), g (4,) with xdot_i = lam_i x_i + g_i (the state equation section_loads integrates,
     fade included).  Both are 0 when V <= V_EPS.  Used by the driver's exact exponential update."""
     if not (U_T * U_T + U_P * U_P > V_EPS * V_EPS):
@@ -206,7 +222,8 @@ def section_state_coefficients(U_T, U_P, pitch_rate, chord, a_sound, bl_table, t
             g[k] = 0.0
         return
     (V, inv_V, alpha, M, beta2, beta, i, t, A1, b1, A2, b2, a_in, r_in, wf, wh, l1, l2, l3, l4, g12,
-     inv_c) = _state_equation(U_T, U_P, pitch_rate, chord, a_sound, bl_table, tc_factor, fade_speed, blend_hi)
+     inv_c) = _state_equation(U_T, U_P, pitch_rate, chord, a_sound, airfoil.bl, opts.tc_factor, opts.fade_speed,
+                              opts.blend_hi)
     lam[0] = wf * l1
     lam[1] = wf * l2
     lam[2] = wh * l3
@@ -218,20 +235,22 @@ def section_state_coefficients(U_T, U_P, pitch_rate, chord, a_sound, bl_table, t
 
 
 @numba.njit(cache=True, _nrt=False)
-def effective_angle(U_T, U_P, pitch_rate, chord, a_sound, x, bl_table, blend_hi):
+def effective_angle(U_T, U_P, pitch_rate, chord, a_sound, airfoil, opts, x):
     """alpha_E = A0 (a_in + r_in c/(2V)) + beta^2 (A1 b1 xi1 + A2 b2 xi2)  (rad; 0 when V <= V_EPS)."""
     if not (U_T * U_T + U_P * U_P > V_EPS * V_EPS):
         return 0.0
     (V, inv_V, alpha, M, beta2, beta, i, t, A1, b1, A2, b2, a_in, r_in, wf, wh, l1, l2, l3, l4, g12,
-     inv_c) = _state_equation(U_T, U_P, pitch_rate, chord, a_sound, bl_table, 1.0, 0.0, blend_hi)
+     inv_c) = _state_equation(U_T, U_P, pitch_rate, chord, a_sound, airfoil.bl, 1.0, 0.0, opts.blend_hi)
     return (1.0 - A1 - A2) * (a_in + 0.5 * r_in * chord * inv_V) + beta2 * (A1 * b1 * x[0] + A2 * b2 * x[1])
 
 
 @numba.njit(cache=True, _nrt=False)
-def section_loads(U_T, U_P, pitch_rate, chord, rho, a_sound, x, xdot, bl_table, tab_alpha, tab_mach, tab_cl,
-                  tab_cd, tab_cm, tc_factor, fade_speed, blend_lo, blend_hi):
+def section_loads(U_T, U_P, pitch_rate, chord, rho, a_sound, airfoil, opts, x, xdot):
     """Unsteady section loads (module docstring).  Writes xdot (4,); returns
     (F_N [N/m], F_C [N/m], M [N m/m], alpha [rad], V [m/s], C_N, C_C, C_M)."""
+    bl_table = airfoil.bl
+    blend_lo = opts.blend_lo
+    blend_hi = opts.blend_hi
     V2 = U_T * U_T + U_P * U_P
     if not (V2 > V_EPS * V_EPS):
         if V2 <= V_EPS * V_EPS:  # still air: zeros, states held
@@ -243,7 +262,8 @@ def section_loads(U_T, U_P, pitch_rate, chord, rho, a_sound, x, xdot, bl_table, 
             xdot[k] = nan
         return nan, nan, nan, nan, nan, nan, nan, nan
     (V, inv_V, alpha, M, beta2, beta, i, t, A1, b1, A2, b2, a_in, r_in, wf, wh, l1, l2, l3, l4, g12,
-     inv_c) = _state_equation(U_T, U_P, pitch_rate, chord, a_sound, bl_table, tc_factor, fade_speed, blend_hi)
+     inv_c) = _state_equation(U_T, U_P, pitch_rate, chord, a_sound, bl_table, opts.tc_factor, opts.fade_speed,
+                              blend_hi)
     d3 = l3 * x[2] + a_in
     d4 = l4 * x[3] + r_in
     xdot[0] = wf * (l1 * x[0] + g12)
@@ -278,13 +298,15 @@ def section_loads(U_T, U_P, pitch_rate, chord, rho, a_sound, x, xdot, bl_table, 
         eta = _mach_interp(bl_table, i, t, COL_ETA)
         cd0 = _mach_interp(bl_table, i, t, COL_CD0)
         cm0 = _mach_interp(bl_table, i, t, COL_CM0)
+        alpha0 = _mach_interp(bl_table, i, t, COL_ALPHA0)
         alpha_E = ((1.0 - A1 - A2) * (a_in + 0.5 * r_in * chord * inv_V)
                    + beta2 * (A1 * b1 * x[0] + A2 * b2 * x[1]))
-        f = kirchhoff_separation_point(abs(alpha_E), alpha1, S1, S2)
+        a_c = alpha_E - alpha0  # circulatory angle, from zero lift (== alpha_E exactly when alpha0 = 0)
+        f = kirchhoff_separation_point(abs(a_c), alpha1, S1, S2)
         sf = math.sqrt(f)
         kf = 0.25 * (1.0 + sf) * (1.0 + sf)
-        CNf = cna * kf * alpha_E
-        CCf = eta * cna * alpha_E * alpha_E * sf
+        CNf = cna * kf * a_c
+        CCf = eta * cna * a_c * alpha_E * sf
         CMf = (K0 + K1 * (1.0 - f) + K2 * math.sin(math.pi * f * f)) * CNf + cm0
         FNa = 2.0 * rho * a_sound * V * chord * d3
         FNq = 0.5 * rho * a_sound * chord * chord * d4
@@ -297,7 +319,7 @@ def section_loads(U_T, U_P, pitch_rate, chord, rho, a_sound, x, xdot, bl_table, 
         MM = (qc * chord * CMf - 0.5 * _AB34 * rho * V * c3 * KaM * (-l3) * d3 - (7.0 / 12.0) * chord * FNq
               - rho * V * c3 * cna * r_in * (1.0 / 32.0))
     if w > 0.0:
-        cl, cd, cm = table_lookup(alpha, M, tab_alpha, tab_mach, tab_cl, tab_cd, tab_cm)
+        cl, cd, cm = table_lookup(alpha, M, airfoil.alpha, airfoil.mach, airfoil.cl, airfoil.cd, airfoil.cm)
         FNt = qc * (cl * ca + cd * sa)
         FCt = qc * (cl * sa - cd * ca)
         Mt = qc * chord * cm

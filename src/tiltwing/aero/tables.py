@@ -69,6 +69,7 @@ __all__ = [
     "naca0012",
     "flat_plate_cm",
     "table_lookup",
+    "packaged_table",
 ]
 
 _TWO_PI = 2.0 * math.pi
@@ -95,6 +96,10 @@ class AirfoilTable:
     cd: np.ndarray
     cm: np.ndarray
     source: str = ""
+    path: str = field(default="", compare=False)
+    """the file the table was read from ("" for a table built in memory)"""
+    lines: np.ndarray | None = field(default=None, repr=False, compare=False)
+    """(3, n_mach, n_alpha) int: file line of each cl, cd, cm value (0 where unknown), or None"""
     arrays: tuple = field(init=False, repr=False, compare=False)
 
     def __post_init__(self):
@@ -132,6 +137,18 @@ class AirfoilTable:
         object.__setattr__(self, "cd", coefs[1])
         object.__setattr__(self, "cm", coefs[2])
         object.__setattr__(self, "arrays", (alpha, mach, coefs[0], coefs[1], coefs[2]))
+        if self.lines is not None:
+            lines = np.asarray(self.lines, dtype=np.int64)
+            if lines.shape != (3, nm, na):
+                raise ValueError(f"AirfoilTable {self.name!r}: lines has shape {lines.shape}, expected {(3, nm, na)}")
+            object.__setattr__(self, "lines", lines)
+
+    def line_of(self, coef: int, mach_row: int, alpha_index: int) -> int | None:
+        """File line of a value (coef 0 = cl, 1 = cd, 2 = cm), or None when unknown."""
+        if self.lines is None:
+            return None
+        n = int(self.lines[coef, mach_row, alpha_index])
+        return n if n > 0 else None
 
     def lookup(self, alpha: float, mach: float = 0.0) -> tuple[float, float, float]:
         """(cl, cd, cm) at alpha (rad) and Mach, by ``table_lookup``."""
@@ -281,6 +298,7 @@ def load_csv(path, mach: float = 0.0, name: str | None = None) -> AirfoilTable:
         raise TableError(f"{path}: line {hline}: no data rows after the header")
     data = {k: [] for k in idx}
     prev = None
+    row_lines = [lineno for lineno, _ in rows]
     for lineno, fields in rows:
         if len(fields) != len(names):
             raise TableError(
@@ -307,9 +325,11 @@ def load_csv(path, mach: float = 0.0, name: str | None = None) -> AirfoilTable:
                          f"{data['alpha_deg'][-1]:g}")
     cm = np.array(data["cm"]) if "cm" in data else np.zeros_like(alpha)
     src = "; ".join(comments) if comments else str(path)
+    lines = np.broadcast_to(np.array(row_lines), (3, 1, len(row_lines)))
     return AirfoilTable(
         name=name or path.stem, alpha=alpha, mach=np.array([float(mach)]),
         cl=np.array(data["cl"])[None, :], cd=np.array(data["cd"])[None, :], cm=cm[None, :], source=src,
+        path=str(path), lines=lines,
     )
 
 
@@ -377,15 +397,18 @@ def _read_c81_block(cur: _Lines, nmach: int, nalpha: int, label: str):
                              f"strictly ascending")
     alphas: list[float] = []
     vals2d = np.empty((nalpha, nmach))
+    lines2d = np.empty((nalpha, nmach), dtype=np.int64)
     for ia in range(nalpha):
         lineno, line = cur.next(f"{label} row {ia + 1} of {nalpha}")
         k = min(9, nmach)
         row = _c81_fields(line, 0, k + 1, path, lineno, f"{label} row of alpha {ia + 1}")
         a = row[0]
         got = row[1:]
+        lines2d[ia, :k] = lineno
         while len(got) < nmach:
             lineno2, line2 = cur.next(f"{label} continuation of row {ia + 1}")
             k2 = min(9, nmach - len(got))
+            lines2d[ia, len(got):len(got) + k2] = lineno2
             got.extend(_c81_fields(line2, 7, k2, path, lineno2, f"{label} continuation of row {ia + 1}"))
         if alphas and not a > alphas[-1]:
             raise TableError(f"{path}: line {lineno}: column 1 (characters 1-7, {label} alpha): alpha {a:g} deg "
@@ -396,7 +419,7 @@ def _read_c81_block(cur: _Lines, nmach: int, nalpha: int, label: str):
     if alpha[0] > -math.pi + _ALPHA_SPAN_TOL or alpha[-1] < math.pi - _ALPHA_SPAN_TOL:
         raise TableError(f"{path}: line {lineno}: column 1 ({label} alpha): the {label} table must span "
                          f"-180..180 deg, spans {alphas[0]:g}..{alphas[-1]:g}")
-    return np.array(machs), alpha, vals2d.T.copy()  # (nmach, nalpha)
+    return np.array(machs), alpha, vals2d.T.copy(), lines2d.T.copy()  # (nmach, nalpha) each
 
 
 def _resample(mach_src, alpha_src, vals, mach_dst, alpha_dst):
@@ -447,12 +470,14 @@ def load_c81(path, name: str | None = None) -> AirfoilTable:
     if same:
         mach, alpha = blocks[0][0], blocks[0][1]
         cl, cd, cm = (b[2] for b in blocks)
-    else:
+        lines = np.stack([b[3] for b in blocks])
+    else:  # interpolated values have no line of their own
         mach = np.unique(np.concatenate([b[0] for b in blocks]))
         alpha = np.unique(np.concatenate([b[1] for b in blocks]))
         cl, cd, cm = (_resample(b[0], b[1], b[2], mach, alpha) for b in blocks)
+        lines = None
     return AirfoilTable(name=name or title or path.stem, alpha=alpha, mach=mach, cl=cl, cd=cd, cm=cm,
-                        source=f"C81 file {path.name}: {title}")
+                        source=f"C81 file {path.name}: {title}", path=str(path), lines=lines)
 
 
 def _f7(v: float) -> str:
@@ -500,24 +525,28 @@ def write_c81(table: AirfoilTable, path) -> None:
 # packaged NACA 0012
 # ----------------------------------------------------------------------------------------------------------
 
-_NACA0012_FILES = {
-    "5e6": "naca0012_sheldahl_klimas_re5e6.csv",
-    "2e6": "naca0012_sheldahl_klimas_re2e6.csv",
-}
+def packaged_table(filename: str, name: str) -> AirfoilTable:
+    """A packaged NACA 0012 file (Sheldahl & Klimas 1981, SAND80-2114) with the ``flat_plate_cm`` moment."""
+    path = Path(__file__).resolve().parents[1] / "data" / "airfoils" / filename
+    t = load_csv(path, mach=0.0, name=name)
+    cm = flat_plate_cm(t.alpha, t.cl[0], t.cd[0])
+    return AirfoilTable(
+        name=t.name, alpha=t.alpha, mach=t.mach, cl=t.cl, cd=t.cd, cm=cm[None, :],
+        source=t.source + "; cm: flat-plate centre of pressure model (tiltwing.aero.tables.flat_plate_cm)",
+        path=t.path, lines=t.lines,
+    )
 
 
 def naca0012(reynolds: str = "5e6") -> AirfoilTable:
     """Packaged NACA 0012 table (Sheldahl & Klimas 1981, SAND80-2114), -180..180 deg, one Mach row (M = 0).
 
-    reynolds: "5e6" (default) or "2e6".  cm from ``flat_plate_cm`` (the source has no moment).
+    reynolds: "5e6" (default) or "2e6" (the packaged names ``naca0012_re<reynolds>`` of
+    ``tiltwing.aero.airfoil.PACKAGED_AIRFOILS``).  cm from ``flat_plate_cm`` (the source has no moment).
     """
+    from .airfoil import PACKAGED_AIRFOILS  # the one registry of packaged tables (imports this module)
+
     key = str(reynolds).lower().replace("+", "")
-    if key not in _NACA0012_FILES:
-        raise ValueError(f"naca0012: reynolds must be one of {sorted(_NACA0012_FILES)}, got {reynolds!r}")
-    path = Path(__file__).resolve().parents[1] / "data" / "airfoils" / _NACA0012_FILES[key]
-    t = load_csv(path, mach=0.0, name=f"NACA 0012 Re={key}")
-    cm = flat_plate_cm(t.alpha, t.cl[0], t.cd[0])
-    return AirfoilTable(
-        name=t.name, alpha=t.alpha, mach=t.mach, cl=t.cl, cd=t.cd, cm=cm[None, :],
-        source=t.source + "; cm: flat-plate centre of pressure model (tiltwing.aero.tables.flat_plate_cm)",
-    )
+    known = sorted(n[len("naca0012_re"):] for n in PACKAGED_AIRFOILS if n.startswith("naca0012_re"))
+    if key not in known:
+        raise ValueError(f"naca0012: reynolds must be one of {known}, got {reynolds!r}")
+    return packaged_table(PACKAGED_AIRFOILS[f"naca0012_re{key}"], f"NACA 0012 Re={key}")

@@ -8,8 +8,9 @@ W = v_air - v_ac, the air velocity relative to the aerodynamic centre (m/s).  Th
 
     w_c = W . c,  w_n = W . n,  V = sqrt(w_c^2 + w_n^2)
     alpha = atan2(w_n, -w_c)                      (the section convention: U_T = -w_c, U_P = w_n)
-    (cl, cd, cm) = table(alpha, M = lowest table Mach row)   [the signature carries no speed of sound; the wing
-                                                  flies below M = 0.3, and the packaged table has one row]
+    (cl, cd, cm) = table(alpha, M = lowest table Mach row)   [the static table of the Airfoil argument; the
+                                                  signature carries no speed of sound; the wing flies below
+                                                  M = 0.3, and the packaged table has one row]
     q S = (1/2) rho V^2 area
     drag along W_p = w_c c + w_n n:               D = q S cd W_p / V
     lift perpendicular to W_p in the (c, n) plane: L = q S cl (w_n c - w_c n) / V    (= +n at alpha = 0)
@@ -31,9 +32,15 @@ __all__ = ["wing_loads"]
 
 
 @numba.njit(cache=True)
-def wing_loads(c_hat, n_hat, W, rho, area, chord, tab_alpha, tab_mach, tab_cl, tab_cd, tab_cm, F_out, M_out):
+def wing_loads(c_hat, n_hat, W, rho, area, chord, airfoil, F_out, M_out):
     """Writes F_out (3,) [N] and M_out (3,) [N m] (world, about the aerodynamic centre); returns
-    (alpha [rad], V [m/s], cl, cd)."""
+    (alpha [rad], V [m/s], cl, cd).  airfoil: ``tiltwing.aero.airfoil.Airfoil`` (only its static table is
+    used)."""
+    tab_alpha = airfoil.alpha
+    tab_mach = airfoil.mach
+    tab_cl = airfoil.cl
+    tab_cd = airfoil.cd
+    tab_cm = airfoil.cm
     wc = W[0] * c_hat[0] + W[1] * c_hat[1] + W[2] * c_hat[2]
     wn = W[0] * n_hat[0] + W[1] * n_hat[1] + W[2] * n_hat[2]
     V2 = wc * wc + wn * wn

@@ -8,12 +8,13 @@ Blade frame: e1 radial (out), e2 chordwise toward the leading edge, e3 normal (a
 from __future__ import annotations
 
 import math
-from importlib import resources
 from pathlib import Path
 from typing import Annotated, Literal, Optional
 
 from pydantic import AfterValidator, ValidationInfo, model_validator
 
+from ..aero.airfoil import PACKAGED_AIRFOILS, load_airfoil, packaged_airfoil_path
+from ..aero.tables import TableError
 from ._common import (
     DEG,
     EACH_WIND,
@@ -60,14 +61,6 @@ _DAMPING = dict(le=MAX_DAMPING, why=WHY_DAMPING)
 _EACH_LENGTH = f"each within +-{MAX_LENGTH_M:g} m"
 _EACH_INERTIA = f"each element within +-{MAX_INERTIA_KG_M2:g} kg m^2"
 
-#: packaged airfoil tables, by the name an ``airfoil`` key may give instead of a path.
-#: "naca0012" is the Re = 5e6 table: the rotor at 0.75 R in hover runs at Re ~ 4e6, the wing in cruise ~ 9e6.
-PACKAGED_AIRFOILS: dict[str, str] = {
-    "naca0012": "naca0012_sheldahl_klimas_re5e6.csv",
-    "naca0012_re5e6": "naca0012_sheldahl_klimas_re5e6.csv",
-    "naca0012_re2e6": "naca0012_sheldahl_klimas_re2e6.csv",
-}
-
 #: what the inertia tensor checks require (for the reference tables)
 INERTIA_CHECK = "symmetric, positive definite, I1 + I2 >= I3"
 
@@ -76,15 +69,18 @@ LIFT_SLOPE_PER_RAD = 2.0 * math.pi
 
 
 def airfoil_table_path(airfoil: str) -> Path:
-    """The table file an ``airfoil`` value names: a packaged name or an (already resolved) file path."""
+    """The table file an ``airfoil`` value names: a packaged name (``tiltwing.aero.PACKAGED_AIRFOILS``) or an
+    (already resolved) file path."""
     if airfoil in PACKAGED_AIRFOILS:
-        return Path(str(resources.files("tiltwing") / "data" / "airfoils" / PACKAGED_AIRFOILS[airfoil]))
+        return packaged_airfoil_path(airfoil)
     return Path(airfoil)
 
 
 def _resolve_airfoil(v: str, info: ValidationInfo) -> str:
     """Keep a packaged name; resolve a path against the TOML file's folder (context ``base_dir``, else the
-    working directory) and store it absolute, so the model no longer depends on where it was read."""
+    working directory) and store it absolute, so the model no longer depends on where it was read.  The file
+    must be a table the section model can use (``tiltwing.aero.load_airfoil``: readable, no negative drag,
+    Beddoes-Leishman constants can be fitted); the problem names the file, the line and the reason."""
     if v in PACKAGED_AIRFOILS:
         return v
     base = Path((info.context or {}).get("base_dir") or Path.cwd())
@@ -95,6 +91,10 @@ def _resolve_airfoil(v: str, info: ValidationInfo) -> str:
     if not p.is_file():
         names = ", ".join(f"'{n}'" for n in PACKAGED_AIRFOILS)
         raise fail(("", v, f"an existing airfoil table file (looked for {p}) or a packaged name: {names}"))
+    try:
+        load_airfoil(p)
+    except TableError as e:
+        raise fail(("", v, f"an airfoil table the section model can use ({e})")) from None
     return str(p)
 
 
