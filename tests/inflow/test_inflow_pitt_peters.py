@@ -1,6 +1,9 @@
 """Pitt-Peters uniform inflow: steady state = momentum theory, dynamics, edge cases.
 
-Reference numbers: R = 5 m, rho = 1.225 kg/m^3, T = 25 kN (reference aircraft hover), v_h = 11.398 m/s.
+Reference numbers, the packaged aircraft (reference_aircraft.toml): R = 5 m, rho = 1.225 kg/m^3, hover thrust
+= weight = 2000 kg g = 19.61 kN, v_h = sqrt(T/(2 rho A)) = 10.096 m/s, M11 = 8/(3 pi) ("peters").
+References: momentum theory's closed-form roots; the exact solutions of the uniform equation after a thrust
+step in hover and axial climb (a Riccati equation with constant coefficients, tanh / two-root form).
 """
 
 import math
@@ -10,6 +13,7 @@ import pytest
 from hypothesis import given, settings, strategies as st
 from scipy.integrate import solve_ivp
 
+from tiltwing.config import load_aircraft
 from tiltwing.inflow.pitt_peters import (
     M11_CORRECTED,
     M11_PETERS,
@@ -21,9 +25,13 @@ from tiltwing.inflow.pitt_peters import (
     momentum_v0,
 )
 
-RHO, R, T_HOVER = 1.225, 5.0, 25_000.0
+AC = load_aircraft()
+RHO, R = AC.air.density_kg_m3, AC.rotor.radius_m
+T_HOVER = AC.total_mass_kg * AC.air.gravity_m_s2  # hover: thrust = weight (the wing is edge-on, no download)
+M11_SHIPPED = apparent_mass(AC.rotor.apparent_mass)
 A = math.pi * R * R
-V_H = math.sqrt(T_HOVER / (2 * RHO * A))
+V_H = math.sqrt(T_HOVER / (2 * RHO * A))  # momentum theory
+V_CLIMB = 29.676  # m/s, the flown climb's peak speed (test_schedules_flown: A (T/2 - r/2 - 5 r_m/16))
 
 
 def test_constants_and_names():
@@ -36,11 +44,13 @@ def test_constants_and_names():
 
 
 def test_hover_values():
-    # v_h = sqrt(T/(2 rho A)) = 11.3984 m/s; tau = M11 R / (4 v_h) = 0.093087 s (Peters M11)
-    assert V_H == pytest.approx(11.39835, rel=1e-6)
+    # shipped aircraft: v_h = sqrt(19613.3 N/(2 1.225 kg/m^3 78.54 m^2)) = 10.0960 m/s; the linearised hover
+    # time constant M11 R/(4 v_h) = 0.10509 s (measured from the ODE in test_hover_perturbation_time_constant)
+    assert (RHO, R, AC.total_mass_kg, M11_SHIPPED) == (1.225, 5.0, 2000.0, M11_PETERS)
+    assert V_H == pytest.approx(10.09595, rel=1e-6)
     assert hover_induced_velocity(T_HOVER, RHO, R) == pytest.approx(V_H, rel=1e-15)
-    assert momentum_v0(T_HOVER, 0.0, 0.0, RHO, R) == pytest.approx(V_H, rel=1e-13)
-    assert hover_time_constant(T_HOVER, RHO, R, M11_PETERS) == pytest.approx(0.0930865, rel=1e-5)
+    assert momentum_v0(T_HOVER, 0.0, 0.0, RHO, R) == pytest.approx(V_H, rel=1e-15)
+    assert hover_time_constant(T_HOVER, RHO, R, M11_PETERS) == pytest.approx(0.1050949, rel=1e-6)
     with pytest.raises(ValueError):
         hover_time_constant(0.0, RHO, R, M11_PETERS)
 
@@ -62,10 +72,10 @@ def test_kernel_mirror_symmetry():
         assert g == pytest.approx(-f, rel=1e-14)
 
 
-@pytest.mark.parametrize("V_c", [0.0, 2.0, 10.0, 30.0, 100.0])
+@pytest.mark.parametrize("V_c", [0.0, 2.0, 10.0, V_CLIMB, 100.0])
 def test_axial_climb_closed_form(V_c):
     exact = -V_c / 2 + math.sqrt((V_c / 2) ** 2 + V_H**2)
-    assert momentum_v0(T_HOVER, V_c, 0.0, RHO, R) == pytest.approx(exact, rel=1e-12)
+    assert momentum_v0(T_HOVER, V_c, 0.0, RHO, R) == pytest.approx(exact, rel=4e-15)  # measured <= 5.6e-16
 
 
 @pytest.mark.parametrize("V_d", [2.5, 3.0, 6.0])  # descent speed in units of v_h, beyond 2 v_h
@@ -74,7 +84,7 @@ def test_windmill_brake_descent_closed_form(V_d):
     V = -V_d * V_H
     exact = -V / 2 - math.sqrt(V * V / 4 - V_H**2)
     v = momentum_v0(T_HOVER, V, 0.0, RHO, R)
-    assert v == pytest.approx(exact, rel=1e-12)
+    assert v == pytest.approx(exact, rel=4e-15)  # measured <= 6.7e-16
     assert V + 2 * v < 0.0  # all of the stream tube flows up: a consistent momentum-theory state
 
 
@@ -83,7 +93,7 @@ def test_windmilling_propeller():
     T = -7000.0
     vh = hover_induced_velocity(T, RHO, R)
     exact = -(50.0 - math.sqrt(2500.0 - vh * vh))
-    assert momentum_v0(T, 100.0, 0.0, RHO, R) == pytest.approx(exact, rel=1e-12)
+    assert momentum_v0(T, 100.0, 0.0, RHO, R) == pytest.approx(exact, rel=5e-14)  # measured 8.7e-15 (cancellation)
     assert exact == pytest.approx(-0.3652, abs=1e-3)
 
 
@@ -91,7 +101,7 @@ def test_vortex_ring_region_is_normal_branch_continuation():
     # -2 v_h < V_ax < 0: no momentum solution; the uniform model's root is x = -a/2 + sqrt(a^2/4 + 1)
     for a in (-0.5, -1.0, -1.9):
         x = momentum_v0(T_HOVER, a * V_H, 0.0, RHO, R) / V_H
-        assert x == pytest.approx(-a / 2 + math.sqrt(a * a / 4 + 1), rel=1e-12)
+        assert x == pytest.approx(-a / 2 + math.sqrt(a * a / 4 + 1), rel=1e-14)  # measured <= 1.3e-15
 
 
 @pytest.mark.parametrize("V", [50.0, 100.0, 150.0])
@@ -139,23 +149,23 @@ def _settle(T, V_ax, V_ip, M11, t_end, v_init=0.0):
     ],
 )
 def test_ode_settles_to_momentum_theory(T, V_ax, V_ip):
-    # slowest case: hover, tau = 0.093 s; 5 s is > 50 time constants, so the transient is below 1e-20
+    # slowest case: hover, tau = 0.105 s; 5 s is > 45 time constants, so the transient is below 1e-19 and
+    # the fixed point damps the solver's error: measured <= 3e-15 relative; tolerance 2e-14
     v_ss = _settle(T, V_ax, V_ip, M11_PETERS, 5.0)
-    assert v_ss == pytest.approx(momentum_v0(T, V_ax, V_ip, RHO, R), rel=1e-6)
+    assert v_ss == pytest.approx(momentum_v0(T, V_ax, V_ip, RHO, R), rel=2e-14)
 
 
 @pytest.mark.parametrize("M11", [M11_PETERS, M11_CORRECTED])
 def test_hover_perturbation_time_constant(M11):
-    # linearised: d(dv)/dt = -(4 v_h / (M11 R)) dv. With a 1e-4 perturbation the quadratic term changes the
-    # decay rate by ~ dv/(2 v_h) = 5e-5, far inside the 1 % tolerance.
+    # linearised: d(dv)/dt = -(4 v_h / (M11 R)) dv. The exact rate is (1/tau)(1 + dv/(2 v_h)): with a 1e-4
+    # perturbation the decay is faster by at most 5e-5 (measured 1.4e-5 on the fitted slope); tolerance 5e-5.
     tau = hover_time_constant(T_HOVER, RHO, R, M11)
     dv0 = 1e-4 * V_H
     f = lambda t, y: [inflow_rate(y[0], T_HOVER, 0.0, 0.0, RHO, R, M11)]
     t = np.linspace(0.0, 3 * tau, 31)
     sol = solve_ivp(f, (0.0, t[-1]), [V_H + dv0], t_eval=t, method="LSODA", rtol=1e-12, atol=1e-14)
     slope = np.polyfit(t, np.log(sol.y[0] - V_H), 1)[0]
-    assert -1.0 / slope == pytest.approx(tau, rel=0.01)
-    assert -1.0 / slope == pytest.approx(tau, rel=1e-3)  # in fact much closer
+    assert 0.0 <= 1.0 - (-1.0 / slope) / tau <= 5e-5
 
 
 def test_disk_flow_components():
@@ -166,3 +176,38 @@ def test_disk_flow_components():
     Vax, Vip = disk_flow_components(100.0, 0.0, 0.0, math.sin(d), 0.0, math.cos(d))
     assert Vax == pytest.approx(99.61947, rel=1e-6)
     assert Vip == pytest.approx(8.715574, rel=1e-6)
+
+
+def _response(T, V_ax, M11, t):
+    f = lambda _, y: [inflow_rate(y[0], T, V_ax, 0.0, RHO, R, M11)]
+    sol = solve_ivp(f, (0.0, t[-1]), [0.0], t_eval=t, method="DOP853", rtol=1e-12, atol=1e-13 * V_H)
+    return sol.y[0]
+
+
+@pytest.mark.parametrize("M11", [M11_PETERS, M11_CORRECTED])
+def test_hover_thrust_step_from_rest_is_exact_tanh(M11):
+    # Hover (V = 0, v0 >= 0): M11 R dv/dt = 2 (v_h^2 - v^2), a Riccati equation; from v0 = 0,
+    # v(t) = v_h tanh(t / (2 tau)), tau = M11 R/(4 v_h): 76 % of v_h after 2 tau, not the 86 % of a linear lag.
+    # Shipped aircraft at its weight. Integration (DOP853, rtol 1e-12): measured <= 4.3e-12 v_h; tol 2e-11.
+    # At t = 2 tau: measured 3e-14 relative; tolerance 3e-13.
+    tau = M11 * R / (4 * V_H)
+    t = np.linspace(0.0, 12 * tau, 121)
+    v = _response(T_HOVER, 0.0, M11, t)
+    assert np.abs(v - V_H * np.tanh(t / (2 * tau))).max() <= 2e-11 * V_H
+    assert v[20] / V_H == pytest.approx(math.tanh(1.0), rel=3e-13)  # t = 2 tau
+
+
+@pytest.mark.parametrize("V_c", [10.0, V_CLIMB])
+def test_climb_thrust_step_from_rest_two_root_solution(V_c):
+    # Axial climb at V (V + v > 0): M11 R dv/dt = -2 (v - v1)(v - v2), v1,2 = -V/2 +- sqrt(V^2/4 + v_h^2) the
+    # momentum roots. From v0 = 0: (v - v1)/(v - v2) = (v1/v2) exp(-lambda t), lambda = 2 (v1 - v2)/(M11 R),
+    # i.e. v = (v1 - q v2)/(1 - q), q = (v1/v2) exp(-lambda t). V_CLIMB = 29.7 m/s is the flown climb's peak
+    # speed. Measured <= 5.3e-12 v1 (integration); tolerance 2e-11.
+    v1 = -V_c / 2 + math.sqrt(V_c * V_c / 4 + V_H * V_H)
+    v2 = -V_c / 2 - math.sqrt(V_c * V_c / 4 + V_H * V_H)
+    lam = 2 * (v1 - v2) / (M11_SHIPPED * R)
+    t = np.linspace(0.0, 10 / lam, 101)
+    q = (v1 / v2) * np.exp(-lam * t)
+    v = _response(T_HOVER, V_c, M11_SHIPPED, t)
+    assert np.abs(v - (v1 - q * v2) / (1 - q)).max() <= 2e-11 * v1
+    assert v1 == pytest.approx(momentum_v0(T_HOVER, V_c, 0.0, RHO, R), rel=4e-15)  # the steady root it tends to
