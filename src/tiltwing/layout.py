@@ -31,6 +31,15 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+BLOCK_DOC = {
+    "q": ("joint coordinates (table below)", "m, rad"),
+    "qdot": ("their rates", "m/s, rad/s"),
+    "aero": ("Beddoes-Leishman section states, blade-major: blade k, point j, state s at aero + 4 (n_p k + j) + s; "
+             "s = xi1, xi2 (dimensionless angles), x3 (rad s), eta4 (rad)", "see aerodynamics.md"),
+    "inflow": ("uniform induced velocity v0, positive along -n (the hover downwash)", "m/s"),
+    "control": ("speed command U_c, then its rate U_c_dot", "m/s, m/s^2"),
+}
+
 INPUTS = ("collective", "tilt", "rotor")
 Inputs = namedtuple("Inputs", INPUTS)
 IN = Inputs(*range(len(INPUTS)))
@@ -170,6 +179,25 @@ class Layout:
         """The aero block of y (..., n_y) as (..., n_b, n_p, 4), a view."""
         a = y[..., self.blocks["aero"]]
         return a.reshape(a.shape[:-1] + (self.n_blades, self.n_points, AERO_STATES_PER_POINT))
+
+
+def layout_markdown(layout: Layout, coordinate_doc: dict) -> str:
+    """The state blocks and the coordinates of a layout as two markdown tables (docs/model.md is generated from
+    it: ``python -m tiltwing.layout``)."""
+    lines = [f"n_y = {layout.n_y} for {layout.n_blades} blades and {layout.n_points} Gauss points.", "",
+             "| block | index | size | content | unit |", "|---|---|---|---|---|"]
+    for name, sl in layout.blocks.items():
+        content, unit = BLOCK_DOC[name]
+        lines.append(f"| `{name}` | `{sl.start}:{sl.stop}` | {sl.stop - sl.start} | {content} | {unit} |")
+    lines += ["", "| q index | name | meaning | unit |", "|---|---|---|---|"]
+    for i, name in enumerate(layout.coordinates):
+        meaning, unit = coordinate_doc[name.split("_")[0]]
+        lines.append(f"| `{i}` | `{name}` | {meaning} | {unit} |")
+    lines += ["", "| input | drives | unit |", "|---|---|---|"]
+    for i, name in enumerate(INPUTS):
+        driven = [c for c, d in zip(layout.coordinates, layout.addr.drive) if d == i]
+        lines.append(f"| `{name}` | {', '.join(f'`{c}`' for c in driven)} | rad/s^2 |")
+    return "\n".join(lines) + "\n"
 
 
 def _find(names: tuple, name: str, what: str) -> int:

@@ -193,3 +193,32 @@ def initial_state(m: Model, layout: Layout, ac: Aircraft, sc: Scenario) -> np.nd
 def blade_weight_moment(ac: Aircraft) -> float:
     """Gravity moment of everything outboard of the flap hinge about it, blade horizontal (N m)."""
     return ac.air.gravity_m_s2 * ac.flap_first_moment_kg_m * math.cos(ac.rotor.droop_stop_deg * DEG)
+
+
+LAYOUT_DOC_BEGIN, LAYOUT_DOC_END = "<!-- generated: layout begin -->", "<!-- generated: layout end -->"
+
+
+def layout_doc() -> str:
+    """docs/model.md's state-layout tables, generated from the packaged aircraft's layout."""
+    from .config import load_aircraft, load_scenario
+    from .layout import layout_markdown
+    from .multibody.tiltwing_tree import COORDINATE_DOC
+
+    return layout_markdown(build_layout(load_aircraft(), load_scenario()), COORDINATE_DOC)
+
+
+def write_layout_doc(path) -> None:
+    """Replace the generated block of ``path`` (between the LAYOUT_DOC markers) with ``layout_doc()``."""
+    from pathlib import Path
+
+    p = Path(path)
+    text = p.read_text(encoding="utf-8")
+    head, rest = text.split(LAYOUT_DOC_BEGIN, 1)
+    _, tail = rest.split(LAYOUT_DOC_END, 1)
+    p.write_text(f"{head}{LAYOUT_DOC_BEGIN}\n{layout_doc()}{LAYOUT_DOC_END}{tail}", encoding="utf-8")
+
+
+if __name__ == "__main__":
+    import sys
+
+    write_layout_doc(sys.argv[1] if len(sys.argv) > 1 else "docs/model.md")

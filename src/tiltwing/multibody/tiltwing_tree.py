@@ -27,6 +27,17 @@ import numpy as np
 
 from .tree import Body, Tree, TreeModel
 
+COORDINATE_DOC = {
+    "x": ("forward position of the fuselage (carriage, prismatic along X)", "m"),
+    "z": ("height of the fuselage centre of mass above its height with the gear just touching", "m"),
+    "delta": ("wing tilt about +Y, 0 = helicopter mode (driven)", "rad"),
+    "psi": ("rotor azimuth of blade 0, counter-clockwise seen from +n (driven)", "rad"),
+    "beta": ("flap of blade k about -t, tip toward +n", "rad"),
+    "theta": ("pitch of blade k about +r, leading edge up (driven)", "rad"),
+    "zeta": ("lag of blade k about -n, back against the rotation", "rad"),
+}
+"""Meaning and unit of each coordinate (blade joints by their prefix): the layout's documentation."""
+
 ORDERS = ("by_blade", "by_joint")
 """Body orders the builder offers: blade by blade (flap link, pitch link, blade of blade 0, then blade 1, ...),
 or joint by joint (every flap link, then every pitch link, then every blade). Both list parents first; nothing
