@@ -1,4 +1,4 @@
-"""Structural forces a real rotor and airframe have, which the paper leaves out (physics.md 2.4) [ours].
+"""Structural forces a real rotor and airframe have, which the paper leaves out (docs/theory.md section 7) [ours].
 
 All are compiled kernels returning generalized forces on one joint coordinate (N m for hinges, N for the
 gear), to be added to Lhat's row of that coordinate.

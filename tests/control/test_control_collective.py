@@ -85,7 +85,7 @@ def test_closed_loop_with_inflow_lag():
     # plant: C_T = J th - (sigma a / 4) lam (blade element, hover);  inflow (Pitt-Peters in time, linearised):
     # (M11 / Omega) lam' = C_T - 4 lam_h lam.  Hover C_T/sigma = 0.06: lam_h = sqrt(C_T/2) = 0.0553.
     # Quasi-static inflow cuts the slope by g_J = 4 lam_h / (4 lam_h + sigma a / 4) = 0.602 -> omega_c = 4.91,
-    # zeta_c = 0.68 (physics.md's "about 5 rad/s, damping about 0.7"). With the lag the dominant pair is
+    # zeta_c = 0.68 (the law's design point, about 5 rad/s and damping 0.7, docs/control.md). With the lag the dominant pair is
     # 5.13 rad/s, damping 0.79, and an inflow pole at -15.8 1/s.
     ct_h = 0.06 * SIG
     lam_h = math.sqrt(ct_h / 2)

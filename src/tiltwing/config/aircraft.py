@@ -1,4 +1,5 @@
-"""The aircraft: pydantic models of every part, defaults = the reference aircraft (reference-aircraft.md).
+"""The aircraft: pydantic models of every part, defaults = the reference aircraft (docs/model.md,
+"The reference aircraft").
 
 Frames (docs/architecture.md): fuselage X forward, Y left, Z up. The wing frame is the fuselage frame at
 delta = 0 (helicopter mode: shaft along +Z, chord vertical, leading edge up) and turns with the wing about +Y.
@@ -322,7 +323,7 @@ BLADE_THICKNESS_RATIO = 0.12
 
 
 class Aircraft(ConfigModel):
-    """The whole aircraft. Defaults: the reference aircraft of reference-aircraft.md."""
+    """The whole aircraft. Defaults: the reference aircraft (docs/model.md)."""
 
     air: Air = F(Air, "ambient air")
     fuselage: Fuselage = F(Fuselage, "fuselage")

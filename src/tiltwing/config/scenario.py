@@ -33,7 +33,7 @@ MAX_STEP_S = 2.0e-3
 #: count (the property test found an OverflowError at 1.6e-28 s).
 MIN_STEP_S = 1.0e-6
 
-#: blade loading C_T/sigma of the default thrust limit (reference-aircraft.md: about 2.4 x the weight)
+#: blade loading C_T/sigma of the default thrust limit (docs/control.md: 3.6 x the weight at 40 rad/s)
 DEFAULT_CT_OVER_SIGMA_MAX = 0.16
 
 #: relative tolerance of "output step is an integer multiple of the integrator step"
@@ -184,7 +184,7 @@ class Cruise(ConfigModel):
 
 
 class Controller(ConfigModel):
-    """Collective law (physics.md 6.1) and commanded thrust (6.2)."""
+    """Collective law (docs/theory.md section 6.1) and commanded thrust (section 6.2)."""
 
     tau_s: Float = F(0.08, "time constant tau of the collective law", "s", gt=0)
     gain: Float = F(0.25, "gain K of the collective law", "-", gt=0)

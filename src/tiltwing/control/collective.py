@@ -1,9 +1,10 @@
-"""Collective pitch law (physics.md 6.1, reconstruction [ours, built on lit]).
+"""Collective pitch law (docs/theory.md section 6.1; our reconstruction on Peters, Chouchane
+& Fulton 1990).
 
 The paper (AIAA 92-0487) uses "a modified version of the collective pitch portion of the Peters, Chouchane,
 Fulton approach" with inputs C_T, C_T*, mu, Omega, a time constant tau and a gain K, and the collective
 ACCELERATION as output (enforced through the pitch driving constraints).  Its equation was lost; this is the
-law of physics.md 6.1 with exactly those inputs:
+law of docs/theory.md section 6.1 with exactly those inputs:
 
     theta0_ddot = ( K Omega (C_T* - C_T) / J(mu) - theta0_dot ) / tau
     J(mu) = dC_T/dtheta0 = (sigma a / 2)(1/3 + mu^2/2)      (blade-element theory, uniform inflow)

@@ -1,6 +1,6 @@
 """Rate- and acceleration-limited second-order filter for the cruise-speed command U_c [ours].
 
-Why (reference-aircraft.md): switching to speed hold with a step in the speed command spikes the thrust
+Why (docs/control.md): switching to speed hold with a step in the speed command spikes the thrust
 to about 2.4 times the weight; a command whose rate is limited to about 0.3 g avoids it.
 
 Equations (states U_c (m/s) and U_c_dot (m/s^2); target U_target (m/s))

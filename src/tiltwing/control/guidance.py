@@ -1,4 +1,4 @@
-"""Commanded rotor thrust T* per flight phase (physics.md 6.2; AIAA 92-0487 eq. 14 and text).
+"""Commanded rotor thrust T* per flight phase (docs/theory.md section 6.2; AIAA 92-0487 eq. 14 and text).
 
 All forces in N, masses in kg, lengths in m, angles in rad.  F_aero_x, F_aero_z are the measured aerodynamic
 forces of wing + fuselage along inertial X (forward) and Z (up), as the glue computes them (drag in a climb

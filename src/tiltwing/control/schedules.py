@@ -1,4 +1,4 @@
-"""Smooth time schedules for the driven coordinates and the commands (physics.md section 7).
+"""Smooth time schedules for the driven coordinates and the commands (docs/theory.md section 6.3).
 
 Every kernel returns (value, first derivative, second derivative) in SI units (s, and m or rad).
 Schedules enter the equations as accelerations, so they must be at least C2.

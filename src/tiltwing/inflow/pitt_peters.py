@@ -1,6 +1,6 @@
 """Pitt-Peters uniform dynamic inflow, dimensional form (valid through Omega = 0).
 
-Equation (physics.md section 5; Pitt & Peters 1981; Peters & HaQuang 1988, JAHS 33(4))
+Equation (docs/theory.md section 5; Pitt & Peters 1981; Peters & HaQuang 1988, JAHS 33(4))
 -----------------------------------------------------------------------------------------
 The nondimensional uniform equation in rotor time, M11 dlambda0/dpsi + 2 V_T lambda0 = C_T, is multiplied by
 rho A (Omega R)^2 and rewritten with the induced velocity v0 = lambda0 Omega R (m/s) as the state. Omega then

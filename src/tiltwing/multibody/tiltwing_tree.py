@@ -1,4 +1,4 @@
-"""The paper's 16-coordinate tilt-wing tree (AIAA 92-0487 section 2.1, figures 1-3; physics.md 2.1).
+"""The paper's 16-coordinate tilt-wing tree (AIAA 92-0487 section 2.1, figures 1-3; docs/theory.md section 2.1).
 
 Bodies and coordinates in the default order ``by_blade`` (body i is moved by coordinate i; ``by_joint`` lists
 every flap link, then every pitch link, then every blade). The model finds them by name (layout.py):
