@@ -1,4 +1,4 @@
-"""Beddoes-Leishman constants: Mach tables of physics.md 3.4, interpolation and clamping, lift slope."""
+"""Beddoes-Leishman constants: Mach tables of theory.md 3.4, interpolation and clamping, lift slope."""
 
 import math
 

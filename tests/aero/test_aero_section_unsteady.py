@@ -102,7 +102,7 @@ def test_jones_indicial_option_matches_theodorsen(k):
 @pytest.mark.parametrize("k, mag, phase", [(0.02, 1.030, 0.51), (0.1, 1.077, -5.45), (0.5, 0.939, -33.4),
                                            (1.0, 0.668, -53.8)])
 def test_default_beddoes_fit_departs_from_theodorsen_as_documented(k, mag, phase):
-    # Beddoes' compressible fit (physics.md 3.3) has phi(0) = 0, not Wagner's 1/2: its circulatory response
+    # Beddoes' compressible fit (theory.md 3.3) has phi(0) = 0, not Wagner's 1/2: its circulatory response
     # lags C(k) increasingly with k.  docs/aerodynamics.md quotes these numbers; this keeps them true.
     H = _harmonic(k, 0.05, make_bl_table())
     r = H / (_theodorsen(k) * (1 + 1j * k))

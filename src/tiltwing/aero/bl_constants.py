@@ -2,7 +2,7 @@
 
 Source
 ------
-physics.md 3.3-3.4; Leishman & Nguyen 1990 (AIAA J. 28(5)) for the indicial constants; Leishman & Crouse 1989
+docs/theory.md 3.3-3.4; Leishman & Nguyen 1990 (AIAA J. 28(5)) for the indicial constants; Leishman & Crouse 1989
 (AIAA 89-0022) NACA 0012 separation and moment constants as transcribed in public Beddoes-Leishman codes
 (e.g. L. Pancini's input_NACA0012, L. Pla Olea's BL state-space scripts):
 
@@ -13,14 +13,14 @@ physics.md 3.3-3.4; Leishman & Nguyen 1990 (AIAA J. 28(5)) for the indicial cons
     K0       0.0025  0.006   0.02    0.038   0.03          (aerodynamic centre ahead of c/4, fraction of c)
     K1      -0.135  -0.135  -0.125  -0.12   -0.09
     K2       0.04    0.05    0.04    0.04    0.15
-    eta      0.965   0.96    0.96    0.96    0.96          (0.3/0.4 from physics.md; held at 0.96 above)
-    C_D0     0.0064 at every Mach [ours: the packaged Sheldahl-Klimas cd(0) at Re = 5e6, inside physics.md's
+    eta      0.965   0.96    0.96    0.96    0.96          (0.3/0.4 from theory.md; held at 0.96 above)
+    C_D0     0.0064 at every Mach [ours: the packaged Sheldahl-Klimas cd(0) at Re = 5e6, inside theory.md's
              0.005-0.012 band; it makes the steady drag at alpha = 0 equal the static table's]
     C_M0    -0.0037 at every Mach
 
 Below M = 0.3 and above M = 0.7 the values are held (the kernel clamps the Mach number to the table's ends).
 
-Indicial constants (Leishman & Nguyen 1990; physics.md 3.3), the same in every row:
+Indicial constants (Leishman & Nguyen 1990; theory.md 3.3), the same in every row:
     A1 = 0.3, b1 = 0.14, A2 = 0.7, b2 = 0.53 (Beddoes' compressible fit, phi(0) = 1 - A1 - A2 = 0).
 Option ``indicial="jones"``: R.T. Jones' Wagner fit A1 = 0.165, b1 = 0.0455, A2 = 0.335, b2 = 0.3 with the
 direct part 1 - A1 - A2 = 0.5 (phi(0) = 1/2, incompressible).  Its circulatory frequency response is within
@@ -79,7 +79,7 @@ CD0_NACA0012 = 0.0064
 CM0_NACA0012 = -0.0037
 
 INDICIAL = {
-    "beddoes": (0.3, 0.14, 0.7, 0.53),   # Leishman & Nguyen 1990 (physics.md 3.3), phi(0) = 0
+    "beddoes": (0.3, 0.14, 0.7, 0.53),   # Leishman & Nguyen 1990 (theory.md 3.3), phi(0) = 0
     "jones": (0.165, 0.0455, 0.335, 0.3),  # R.T. Jones (1938) Wagner fit, phi(0) = 1/2
 }
 

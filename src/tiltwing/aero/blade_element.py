@@ -1,6 +1,6 @@
 """Blade-element loads: Gauss-Legendre sections on rigid blades, reduced to a force and a couple at each blade CM.
 
-Equations (physics.md 3.1-3.2; docs/architecture.md, section frame and velocity)
+Equations (theory.md 3.1-3.2; docs/architecture.md, section frame and velocity)
 --------------------------------------------------------------------------------
 For blade b with rotation R (blade frame -> world; columns e1 = r, e2 = t, e3 = n), CM position p, velocity v and
 angular velocity w (world), and Gauss point j at r_j (blade frame, from the CM, on the pitch axis = quarter
@@ -118,7 +118,7 @@ def blade_element_loads(kin, v_air, sections, airfoil, opts, rho, a_sound, x, xd
             r1 = pt_r[j, 0]
             r2 = pt_r[j, 1]
             r3 = pt_r[j, 2]
-            # W_b at the point = W_b(CM) - w_b x r (the spanwise component 1 is dropped: physics.md 3.2)
+            # W_b at the point = W_b(CM) - w_b x r (the spanwise component 1 is dropped: theory.md 3.2)
             Wp2 = W2 - (wb3 * r1 - wb1 * r3)
             Wp3 = W3 - (wb1 * r2 - wb2 * r1)
             ct = math.cos(pt_twist[j])

@@ -1,4 +1,4 @@
-"""Fuselage drag: bluff body with one flat-plate area per axis (physics.md 4; the paper: D = 1/2 rho |V| V f).
+"""Fuselage drag: bluff body with one flat-plate area per axis (theory.md 4; the paper: D = 1/2 rho |V| V f).
 
 Equations
 ---------

@@ -8,7 +8,7 @@ blend_lo, blend_hi).  alpha = atan2(U_P, U_T) in (-pi, pi], V = sqrt(U_T^2 + U_P
 M = min(V/a, 0.95), beta^2 = 1 - M^2.  Outputs per unit span, about the quarter chord: F_N (N/m, along +n_s),
 F_C (N/m, along +c, toward the leading edge), M (N m/m, about +e1, nose-up).
 
-1. Input seen by the linear model [ours] (physics.md 3.5: the linear model sees an attached-range angle)
+1. Input seen by the linear model [ours] (docs/theory.md 3.5: the linear model sees an attached-range angle)
     |alpha| <= blend_hi:          a_in = alpha,                         tau = 1
     blend_hi < |alpha| < pi/2:    a_in = sign(alpha) blend_hi tau,      tau = (pi/2 - |alpha|)/(pi/2 - blend_hi)
     |alpha| >= pi/2 (reverse):    a_in = 0,                             tau = 0
@@ -16,15 +16,15 @@ F_C (N/m, along +c, toward the leading edge), M (N m/m, about +e1, nose-up).
    Continuous over the whole circle (no jump at +-pi); outside |alpha| <= blend_hi the unsteady model has zero
    weight (item 5), so a_in only shapes the memory with which a section re-enters the attached range.
 
-2. States (Leishman & Nguyen 1990 / physics.md 3.3, written for a variable speed) [states scaled: ours]
+2. States (Leishman & Nguyen 1990 / theory.md 3.3, written for a variable speed) [states scaled: ours]
     xi1' = -(2V/c) b1 beta^2 xi1 + (2V/c) a_in + r_in
     xi2' = -(2V/c) b2 beta^2 xi2 + (2V/c) a_in + r_in
     x3'  = -x3 / T_a + a_in,            T_a = k_tc K_a T_I,   K_a = 1/[(1-M) + pi beta M^2 (A1 b1 + A2 b2)]
     eta4'= -eta4 / T_q + r_in,          T_q = k_tc K_q T_I,   K_q = 1/[(1-M) + 2 pi beta M^2 (A1 b1 + A2 b2)]
     T_I = c/a, k_tc = tc_factor (0.75 default, see bl_constants).
-   At constant V these are exactly physics.md's x1..x4 with xi_j = (2V/c) x_j (j = 1, 2) and eta4 = (V/c) x4
+   At constant V these are exactly theory.md's x1..x4 with xi_j = (2V/c) x_j (j = 1, 2) and eta4 = (V/c) x4
    (the q/2 input becomes (2V/c)(q/2) = pitch_rate).  The scaling makes the states dimensionless angles that stay
-   bounded as V -> 0 and gives the reduced-time (Wagner-consistent) form when V varies: physics.md's x1 ~ 1/V
+   bounded as V -> 0 and gives the reduced-time (Wagner-consistent) form when V varies: theory.md's x1 ~ 1/V
    would amplify its lift as V grows (d(V x1)/dt contains (dV/dt) x1).  Steady state: xi_j = alpha/(b_j beta^2).
 
 3. Attached-flow normal force, moment and effective angle
@@ -34,10 +34,10 @@ F_C (N/m, along +c, toward the leading edge), M (N m/m, about +e1, nose-up).
    positive camber (Leishman, Principles of Helicopter Aerodynamics, 2nd ed., ch. 8); 0 for the symmetric
    NACA 0012, for which every formula below reduces to the symmetric one exactly.  The states still see the
    geometric angle: the lag acts on alpha_E, the camber only shifts where the circulation is zero.
-    impulsive, in force units (= 1/2 rho V^2 c times physics.md's (4/M) x3' + (1/M) x4'):
+    impulsive, in force units (= 1/2 rho V^2 c times theory.md's (4/M) x3' + (1/M) x4'):
     F_N^Ia  = 2 rho a V c x3'            F_N^Iq = (1/2) rho a c^2 eta4'
 
-4. Static-stall (Kirchhoff) correction at f = f(|alpha_E - alpha0|) (physics.md 3.4, Leishman & Beddoes 1989)
+4. Static-stall (Kirchhoff) correction at f = f(|alpha_E - alpha0|) (theory.md 3.4, Leishman & Beddoes 1989)
     f = 1 - 0.3 exp((|alpha_E - alpha0| - alpha1)/S1)   (|alpha_E - alpha0| <= alpha1),
         0.04 + 0.66 exp((alpha1 - |alpha_E - alpha0|)/S2)   (beyond; alpha1 is measured from alpha0)
     C_N^f = C_Na ((1 + sqrt f)/2)^2 (alpha_E - alpha0)
@@ -45,7 +45,7 @@ F_C (N/m, along +c, toward the leading edge), M (N m/m, about +e1, nose-up).
             lift is normal to the flow, so its chordwise part is C_N tan alpha; zero at alpha_E = alpha0, where
             the steady lift vanishes; eta C_Na alpha_E^2 sqrt f for alpha0 = 0)
     C_M^f = [K0 + K1 (1 - f) + K2 sin(pi f^2)] C_N^f + C_M0              [C_N^f here, see docs/aerodynamics.md]
-    profile drag C_D0 along the relative wind (C_D = C_N sin a - C_C cos a + C_D0 of physics.md 3.4):
+    profile drag C_D0 along the relative wind (C_D = C_N sin a - C_C cos a + C_D0 of theory.md 3.4):
     F_N^bl = q_c (C_N^f + C_D0 sin a) + F_N^Ia + F_N^Iq,     q_c = (1/2) rho V^2 c
     F_C^bl = q_c (C_C^f - C_D0 cos a)
     M^bl   = q_c c C_M^f - q_c c (A3 b3 + A4 b4) K_aM (c/V) x3'/T_a - (7/12) c F_N^Iq - rho V c^3 C_Na r_in / 32
@@ -59,12 +59,12 @@ F_C (N/m, along +c, toward the leading edge), M (N m/m, about +e1, nose-up).
    * impulsive, pitch rate: piston theory C_M^I_q = -(7/12) C_N^I_q (Leishman & Nguyen 1990) with the x4 state.
    * circulatory pitch damping -C_Na q/16 (Leishman & Beddoes 1989), quasi-steady (no lag state).
 
-5. Blend to the full-range static table (physics.md 3.5) [ours]
+5. Blend to the full-range static table (theory.md 3.5) [ours]
     w = s((|alpha| - blend_lo)/(blend_hi - blend_lo)),  s(t) = 3t^2 - 2t^3 on [0, 1] (C1), defaults 22 / 32 deg
     C_N^t = cl cos a + cd sin a,  C_C^t = cl sin a - cd cos a,  C_M^t = cm,  (cl, cd, cm) = table(alpha, M)
     F = (1 - w) F^bl + w q_c C^t   (for F_N, F_C; M likewise with q_c c)
 
-6. Low speed (physics.md 3.6) [ours]
+6. Low speed (theory.md 3.6) [ours]
     w_f = s(V / fade_speed), w_h = s(V / (1e-3 fade_speed)) (both 1 when fade_speed <= 0).  The loads are
     multiplied by w_f; the circulatory state derivatives by w_f (xi_j' = w_f xi_j'(model)), the impulsive ones by
     w_h.  So below fade_speed the loads fade C1-smoothly to zero and the slow circulatory states slow down with
@@ -133,7 +133,7 @@ def smoothstep(t):
 
 @numba.njit(cache=True, _nrt=False)
 def kirchhoff_separation_point(a_abs, alpha1, S1, S2):
-    """Separation point f(|alpha|) of physics.md 3.4 (Leishman & Beddoes 1989 exponential fit)."""
+    """Separation point f(|alpha|) of theory.md 3.4 (Leishman & Beddoes 1989 exponential fit)."""
     if a_abs <= alpha1:
         return 1.0 - 0.3 * math.exp((a_abs - alpha1) / S1)
     return 0.04 + 0.66 * math.exp((alpha1 - a_abs) / S2)
@@ -141,7 +141,7 @@ def kirchhoff_separation_point(a_abs, alpha1, S1, S2):
 
 @numba.njit(cache=True, _nrt=False)
 def leishman_nguyen_time_constants(M, A1, b1, A2, b2, chord, a_sound, tc_factor):
-    """(T_a, T_q) = tc_factor (K_a, K_q) c / a  (Leishman & Nguyen 1990; physics.md 3.3)."""
+    """(T_a, T_q) = tc_factor (K_a, K_q) c / a  (Leishman & Nguyen 1990; theory.md 3.3)."""
     beta = math.sqrt(1.0 - M * M)
     s = A1 * b1 + A2 * b2
     Ka = 1.0 / ((1.0 - M) + math.pi * beta * M * M * s)

@@ -28,7 +28,7 @@ flow), h rising C1-smoothly (3t^2 - 2t^3) to 1 at |a| = 20 deg (past stall), h =
 Values: cm(20 deg) = -0.07, cm(30 deg) = -0.14, cm(90 deg) = -0.45, cm(+-170 deg) = -+0.39, cm(180) = 0;
 compare the NACA 0012 180-degree measurements (Critzos, Heyson & Boswinkle 1955, NACA TN 3361: about -0.5 at
 90 deg and +-0.4..0.5 near reverse flow), which this reproduces in size and sign.  The form follows the
-flat-plate centre of pressure suggested in physics.md 3.5; the 10-20 deg fade is our choice.
+flat-plate centre of pressure suggested in theory.md 3.5; the 10-20 deg fade is our choice.
 
 File formats
 ------------

@@ -1,4 +1,4 @@
-"""Wing loads: steady full-circle table look-up (physics.md 4, the paper: NACA 0012, nonlinear table).
+"""Wing loads: steady full-circle table look-up (theory.md 4, the paper: NACA 0012, nonlinear table).
 
 Equations
 ---------
