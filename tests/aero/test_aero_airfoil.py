@@ -202,6 +202,14 @@ def test_negative_drag_is_refused_naming_file_line_and_row(tmp_path):
     assert load_airfoil(p, check=False).cd[0].min() == -0.01
 
 
+def test_malformed_files_are_refused_by_the_readers_with_the_line(tmp_path):
+    # angles out of order: the CSV reader's TableError (the base of AirfoilTableError) names the line
+    p, line = _write_with(tmp_path, "order.csv", 5.0, 0, "3.5")
+    with pytest.raises(TableError, match=rf"order.csv: line {line}: column 1 \('alpha_deg'\): alpha 3.5 deg is not "
+                       "greater than the previous 4 deg"):
+        load_airfoil(p)
+
+
 def test_negative_drag_in_a_c81_file_names_the_line_of_the_cd_block(tmp_path, table):
     cd = table.cd.copy()
     j = int(np.argmin(np.abs(table.alpha - 40 * D)))

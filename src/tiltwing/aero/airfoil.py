@@ -50,7 +50,7 @@ the moment form); Leishman & Nguyen 1990, "State-space representation of unstead
    b2 = 0.53; Leishman & Nguyen 1990).
 
 On the packaged Sheldahl-Klimas NACA 0012 (Re = 5e6, one Mach row M = 0) this gives C_Na0 = 6.3025 /rad,
-alpha0 = 0, alpha1 = 14.55 deg, S1 = 2.66 deg, S2 = 1.92 deg (tabulated at M = 0.3: 6.3025, 0, 15.25, 3.0, 2.3),
+alpha0 = 0, alpha1 = 14.56 deg, S1 = 2.69 deg, S2 = 1.92 deg (tabulated at M = 0.3: 6.3025, 0, 15.25, 3.0, 2.3),
 K0 = 0.0023, K1 = -0.098, K2 = 0.006 (tabulated 0.0025, -0.135, 0.04), C_D0 = 0.0064, C_M0 = 0 (-0.0037);
 ``bl_fit_report`` returns these numbers and the residuals for any table.
 
@@ -65,7 +65,7 @@ in the reason, the Mach row and the angle:
     * fewer than 6 table angles in the separation range, or fewer than 2 on either side of the fitted alpha1,
       or alpha1 at the end of the range (no stall within alpha0 + 25 deg);
     * a separation fit whose normal force C_Na ((1 + sqrt f_m)/2)^2 (alpha - alpha0) misses the table's by more
-      than 0.1 RMS over the separation range (0.025 and 0.029 for the packaged Re = 5e6 and 2e6 tables).
+      than 0.1 RMS over the separation range (0.025 and 0.030 for the packaged Re = 5e6 and 2e6 tables).
 
 Units: SI, angles in rad (degrees in files and messages).
 """
