@@ -5,11 +5,20 @@ same driving multipliers, for both solvers of the augmented system (dense LU, tr
 import numpy as np
 import pytest
 
+from tiltwing.config import load_aircraft
+from tiltwing.model import mass_geometry
 from tiltwing.multibody import MultibodySystem, TiltwingMassGeometry, build_tiltwing_tree
 from tiltwing.multibody.absolute import AbsoluteSystem
 from tiltwing.multibody.tiltwing_tree import theta_index
 
-RTOL = 1e-8
+# Two formulations agree to round-off amplified by the conditioning. Measured (both geometries): 4.7e-10 at
+# the 20 random states (half of them 2 km from the origin, where absolute positions cost ~7 digits of the
+# relative accelerations), 6.4e-13 for the free tree 100 m out, 7.3e-13 for 2 and 8 blades 50 m out.
+RTOL = 2e-9  # 20 random states, up to 2 km out
+RTOL_NEAR = 4e-12  # the other tests, <= 100 m out
+
+# the builder's built-in defaults and the packaged aircraft as build_model maps it
+GEOMETRIES = {"builtin": TiltwingMassGeometry, "shipped": lambda: mass_geometry(load_aircraft())}
 
 
 def paper_driven(n_blades):
@@ -31,9 +40,9 @@ def rel(a, b):
     return np.abs(a - b).max() / np.abs(b).max()
 
 
-@pytest.fixture(scope="module")
-def systems():
-    tree = build_tiltwing_tree(TiltwingMassGeometry())
+@pytest.fixture(scope="module", params=list(GEOMETRIES))
+def systems(request):
+    tree = build_tiltwing_tree(GEOMETRIES[request.param]())
     return MultibodySystem(tree), AbsoluteSystem(tree)
 
 
@@ -73,13 +82,14 @@ def test_free_tree_and_constraint_consistency(systems):
         q, qd = random_state(rng, n, 100.0)
         qdd, _ = ours.accelerations(q, qd)
         sol = ab.solve(q, qd)
-        assert rel(sol["qddot"], qdd) <= RTOL
+        assert rel(sol["qddot"], qdd) <= RTOL_NEAR
         Phi, gam_c = ab.constraint_matrix()
         assert Phi.shape == (5 * n, 6 * n)
         d = ab.data
         v = np.hstack([d.v_c, d.omega]).ravel()
-        assert np.abs(Phi @ v).max() <= 1e-12 * np.abs(v).max() * (1.0 + np.abs(d.o - d.c).max())
-        assert np.abs(Phi @ sol["vdot"].ravel() - gam_c).max() <= 1e-9 * np.abs(gam_c).max()
+        # measured 6.5e-17 and 1.9e-13; tolerances 5e-16 and 1e-12
+        assert np.abs(Phi @ v).max() <= 5e-16 * np.abs(v).max() * (1.0 + np.abs(d.o - d.c).max())
+        assert np.abs(Phi @ sol["vdot"].ravel() - gam_c).max() <= 1e-12 * np.abs(gam_c).max()
 
 
 @pytest.mark.parametrize("n_blades", [2, 8])
@@ -95,5 +105,5 @@ def test_other_blade_counts(n_blades):
         qdd, lam = ours.accelerations(q, qd, drv, gam)
         for method in ("tree", "dense"):
             sol = ab.solve(q, qd, drv, gam, method=method)
-            assert rel(sol["qddot"], qdd) <= RTOL
-            assert rel(sol["lam"], lam) <= RTOL
+            assert rel(sol["qddot"], qdd) <= RTOL_NEAR
+            assert rel(sol["lam"], lam) <= RTOL_NEAR
