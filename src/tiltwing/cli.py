@@ -308,6 +308,11 @@ def _fly(args, guard: SignalGuard) -> int:
         return EXIT_INTERNAL
     if progress is not None:
         progress.close()
+    return _conclude(args, scenario, out, nc, sim, writer, monitor, guard, failure, argv)
+
+
+def _conclude(args, scenario, out: Path, nc: Path, sim, writer, monitor, guard, failure, argv) -> int:
+    """After the run loop: close the results file as complete or failed, then CSV, figures and summary."""
     if failure is not None:
         _finalize(writer, sim, monitor, guard, complete=False, reason=f"numerical failure: {failure.message()}",
                   extra=failure.attrs())

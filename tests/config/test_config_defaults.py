@@ -56,39 +56,76 @@ def test_every_field_has_description_unit_and_default():
                 assert "unit" in f.json_schema_extra, name
 
 
+# The packaged aircraft's derived numbers (reference_aircraft.toml header: "solidity 0.115, Lock number 7.04
+# (a = 2 pi, ..., I_beta = 307 kg m^2), flap frequency 1.04/rev, lag frequency 0.34/rev without the lag spring
+# and 0.47/rev with it, lag damper 23 % of critical at 40 rad/s, stop frequency 312 rad/s = 7.8/rev"), worked
+# out here by hand from the file's inputs: a uniform 40 kg blade from the lag hinge (0.35 m) to the tip (5 m),
+# the 2 kg and 3 kg links as point masses midway between their hinges (0.25-0.30 m, 0.30-0.35 m) with 0.01 kg m^2
+# each, hinges at e_f = 0.25 m and e_l = 0.35 m. Only round-off separates these from the config's values
+# (measured <= 2e-16 relative); tolerances 1e-13.
+L_BLADE = 5.0 - 0.35
+D_FLAP = 0.35 + L_BLADE / 2 - 0.25  # blade CM from the flap hinge, 2.425 m
+D_LAG = L_BLADE / 2  # blade CM from the lag hinge, 2.325 m
+I_CHORD = 40.0 * (L_BLADE ** 2 + (0.12 * 0.45) ** 2) / 12  # uniform bar of thickness 0.12 c, about its CM
+I_NORMAL = 40.0 * (L_BLADE ** 2 + 0.45 ** 2) / 12
+S_BETA = 40.0 * D_FLAP + 2.0 * 0.025 + 3.0 * 0.075  # 97.275 kg m
+I_BETA = I_CHORD + 40.0 * D_FLAP ** 2 + 2.0 * 0.025 ** 2 + 3.0 * 0.075 ** 2 + 2 * 0.01  # 307.35 kg m^2
+S_ZETA = 40.0 * D_LAG
+I_ZETA = I_NORMAL + 40.0 * D_LAG ** 2  # 288.98 kg m^2
+EXACT = dict(rel=1e-13)
+
+
 def test_reference_numbers():
     a = Aircraft()
-    assert a.total_mass_kg == pytest.approx(2000.0)
-    assert a.solidity == pytest.approx(4 * 0.45 / (math.pi * 5.0))
+    assert a.total_mass_kg == pytest.approx(1490.0 + 250.0 + 80.0 + 4 * (40.0 + 2.0 + 3.0), **EXACT)
+    assert a.solidity == pytest.approx(4 * 0.45 / (math.pi * 5.0), **EXACT)
     assert round(a.solidity, 3) == 0.115
-    assert a.disk_area_m2 == pytest.approx(math.pi * 25.0)
-    assert a.tip_speed(40.0) == pytest.approx(200.0)
-    # uniform blade from the lag hinge (0.35 m) to the tip (5 m), 40 kg, about the flap hinge (0.25 m)
-    L = 5.0 - 0.35
-    i_blade = 40.0 * L**2 / 12.0 + 40.0 * (0.35 + L / 2 - 0.25) ** 2
-    assert a.flap_inertia_kg_m2 == pytest.approx(i_blade, rel=2e-3)  # links and section terms are small
-    assert a.lock_number == pytest.approx(1.225 * 2 * math.pi * 0.45 * 5.0**4 / a.flap_inertia_kg_m2)
-    assert 6.5 < a.lock_number < 7.5  # 7.04 with 2 pi
-    assert a.flap_frequency_per_rev == pytest.approx(1.04, abs=0.01)
-    assert a.lag_frequency_per_rev == pytest.approx(0.34, abs=0.01)
-    # lag spring 5e4 N m/rad: w^2 = (0.336 x 40)^2 + 5e4 / I_zeta
-    w_lag = math.sqrt((40.0 * a.lag_frequency_per_rev) ** 2 + 5.0e4 / a.lag_inertia_kg_m2)
-    assert a.lag_frequency_rad_s(40.0) == pytest.approx(w_lag)
-    assert a.lag_damping_ratio(40.0) == pytest.approx(2500.0 / (2 * a.lag_inertia_kg_m2 * w_lag))
-    assert 0.15 < a.lag_damping_ratio(40.0) < 0.3
-    assert 5.0 < a.stop_frequency_rad_s / 40.0 < 10.0
+    assert a.disk_area_m2 == pytest.approx(math.pi * 25.0, **EXACT)
+    assert a.tip_speed(40.0) == pytest.approx(200.0, **EXACT)
+    assert a.blade_inertia_kg_m2[1:] == pytest.approx((I_CHORD, I_NORMAL), **EXACT)  # file: 72.08, 72.75
+    assert a.flap_first_moment_kg_m == pytest.approx(S_BETA, **EXACT)
+    assert a.flap_inertia_kg_m2 == pytest.approx(I_BETA, **EXACT)
+    assert round(I_BETA) == 307
+    # Lock number gamma = rho a c R^4 / I_beta (Johnson), a = 2 pi
+    assert a.lock_number == pytest.approx(1.225 * 2 * math.pi * 0.45 * 5.0 ** 4 / I_BETA, **EXACT)
+    assert round(a.lock_number, 2) == 7.04
+    # rotating frequencies of a hinged rigid blade: nu_beta^2 = 1 + e_f S_beta/I_beta (slender blade; the
+    # rigid-body value with the blade's thickness inertia is 6e-5 lower, tests/multibody/test_mechanics.py),
+    # nu_zeta^2 = e_l S_zeta / I_zeta
+    nu_b = math.sqrt(1 + 0.25 * S_BETA / I_BETA)
+    nu_z = math.sqrt(0.35 * S_ZETA / I_ZETA)
+    assert a.flap_frequency_per_rev == pytest.approx(nu_b, **EXACT)
+    assert a.lag_frequency_per_rev == pytest.approx(nu_z, **EXACT)
+    assert (round(nu_b, 2), round(nu_z, 2)) == (1.04, 0.34)
+    # with the lag spring k = 5e4 N m/rad: I_zeta zeta'' + (Omega^2 e_l S_zeta + k) zeta = 0 at 40 rad/s
+    w_lag = math.sqrt((40.0 ** 2 * 0.35 * S_ZETA + 5.0e4) / I_ZETA)
+    assert a.lag_frequency_rad_s(40.0) == pytest.approx(w_lag, **EXACT)
+    assert round(w_lag / 40.0, 2) == 0.47
+    # the 2500 N m s/rad damper: zeta = c / (2 I_zeta w)
+    assert a.lag_damping_ratio(40.0) == pytest.approx(2500.0 / (2 * I_ZETA * w_lag), **EXACT)
+    assert round(a.lag_damping_ratio(40.0), 2) == 0.23
+    # a blade on a stop: sqrt(k_stop / I_beta) = 312 rad/s = 7.8/rev; 0.31 rad per 1 ms step
+    assert a.stop_frequency_rad_s == pytest.approx(math.sqrt(3.0e7 / I_BETA), **EXACT)
+    assert (round(a.stop_frequency_rad_s), round(a.stop_frequency_rad_s / 40.0, 1)) == (312, 7.8)
     assert a.stop_frequency_rad_s * 1e-3 < 0.5  # not the step-setting mode at a 1 ms step
     s = Scenario()
-    assert thrust_limit_N(a, s) / a.weight_N == pytest.approx(3.6, abs=0.05)  # C_T/sigma = 0.16
+    # thrust limit C_T/sigma = 0.16 at 40 rad/s: T = 0.16 sigma rho A (Omega R)^2 = 70.6 kN = 3.6 weights
+    T_max = 0.16 * (4 * 0.45 / (math.pi * 5.0)) * 1.225 * math.pi * 25.0 * 200.0 ** 2
+    assert thrust_limit_N(a, s) == pytest.approx(T_max, **EXACT)
+    assert (round(T_max / 100) / 10, round(T_max / a.weight_N, 1)) == (70.6, 3.6)
+    assert a.weight_N == pytest.approx(2000.0 * 9.80665, **EXACT)
     assert effective_wind_m_s(a, s) == (0.0, 0.0, 0.0)
 
 
 def test_landing_gear_frequency_and_damping():
+    # file: "about 3 Hz on the total mass (3.18 Hz on 2000 kg)", "damping ratio 0.50 on the 2000 kg total"
     a = Aircraft()
     g = a.landing_gear
     m = a.total_mass_kg
-    assert 2.0 < math.sqrt(g.stiffness_z_N_per_m / m) / (2 * math.pi) < 4.0
-    assert g.damping_z_N_s_per_m / (2 * math.sqrt(g.stiffness_z_N_per_m * m)) == pytest.approx(0.5, abs=0.05)
+    f_z = math.sqrt(g.stiffness_z_N_per_m / m) / (2 * math.pi)
+    assert f_z == pytest.approx(20.0 / (2 * math.pi), **EXACT)  # sqrt(8e5/2000) = 20 rad/s
+    assert round(f_z, 2) == 3.18
+    assert g.damping_z_N_s_per_m / (2 * math.sqrt(g.stiffness_z_N_per_m * m)) == pytest.approx(0.5, **EXACT)
 
 
 def test_si_views():
@@ -100,7 +137,7 @@ def test_si_views():
     assert s.cruise.speed_m_s == pytest.approx(102.889, abs=1e-3)
     assert s.cruise.max_acceleration_m_s2 == pytest.approx(0.8 * 9.80665)
     assert s.conversion.tilt_rad == pytest.approx(math.radians(85.0))
-    assert s.rig.initial_flap_rad == (0.0, 0.0, 0.0, 0.0)
+    assert s.rig.initial_flap_rad == ()  # empty: 0 on every blade, whatever their number
     r = scenario_from_dict({"rig": {"collective": "scheduled", "collective_schedule": [[0, 0], [5, 10.0]]}})
     assert r.rig.collective_schedule_rad == ((0.0, 0.0), (5.0, pytest.approx(math.radians(10.0))))
     assert a.rotor.airfoil_path.is_file()

@@ -281,7 +281,14 @@ def check_compatible(aircraft: Aircraft, scenario: Scenario, aircraft_source: st
         add("controller.thrust_max_N", scenario.controller.thrust_max_N,
             f"> the weight {aircraft.weight_N:.0f} N ({aircraft_source}): the aircraft must be able to climb")
 
-    # explicit RK4 stability of the stiff modes at the chosen step
+    _step_problems(aircraft, scenario, add, aircraft_source, scenario_source)
+    if problems:
+        raise ConfigError(problems, "aircraft and scenario combination")
+
+
+def _step_problems(aircraft: Aircraft, scenario: Scenario, add, aircraft_source: str, scenario_source: str) -> None:
+    """The explicit RK4 stability of the stiff modes at the chosen step (part of check_compatible)."""
+    r = aircraft.rotor
     h = scenario.solver.step_s
     rates = step_rates(aircraft, scenario)
     step = f"for solver.step_s = {h:g} s ({scenario_source})"
@@ -318,5 +325,3 @@ def check_compatible(aircraft: Aircraft, scenario: Scenario, aircraft_source: st
             f"{aircraft.air.density_kg_m3:g} kg/m^3, I_beta = {aircraft.flap_inertia_kg_m2:.4g} kg m^2 in "
             f"{aircraft_source}) (step x gamma Omega / 8 <= {MAX_STEP_X_RATE:g}; got {x:.3g}: the explicit RK4 "
             "step diverges beyond about 2.8)")
-    if problems:
-        raise ConfigError(problems, "aircraft and scenario combination")
