@@ -62,7 +62,7 @@ def test_every_field_has_description_unit_and_default():
 # out here by hand from the file's inputs: a uniform 40 kg blade from the lag hinge (0.35 m) to the tip (5 m),
 # the 2 kg and 3 kg links as point masses midway between their hinges (0.25-0.30 m, 0.30-0.35 m) with 0.01 kg m^2
 # each, hinges at e_f = 0.25 m and e_l = 0.35 m. Only round-off separates these from the config's values
-# (measured <= 2e-16 relative); tolerances 1e-13.
+# (measured <= 5.6e-16 relative); tolerances 4e-15.
 L_BLADE = 5.0 - 0.35
 D_FLAP = 0.35 + L_BLADE / 2 - 0.25  # blade CM from the flap hinge, 2.425 m
 D_LAG = L_BLADE / 2  # blade CM from the lag hinge, 2.325 m
@@ -72,7 +72,7 @@ S_BETA = 40.0 * D_FLAP + 2.0 * 0.025 + 3.0 * 0.075  # 97.275 kg m
 I_BETA = I_CHORD + 40.0 * D_FLAP ** 2 + 2.0 * 0.025 ** 2 + 3.0 * 0.075 ** 2 + 2 * 0.01  # 307.35 kg m^2
 S_ZETA = 40.0 * D_LAG
 I_ZETA = I_NORMAL + 40.0 * D_LAG ** 2  # 288.98 kg m^2
-EXACT = dict(rel=1e-13)
+EXACT = dict(rel=4e-15)
 
 
 def test_reference_numbers():
