@@ -20,7 +20,7 @@ from .control.guidance import ThrustLaw, altitude_gains
 from .flight_control import MODE_EXTERNAL, MODE_FIXED, MODE_FLIGHT, MODE_SCHEDULED, Control, Schedule
 from .inflow.pitt_peters import apparent_mass
 from .layout import Layout
-from .multibody.tiltwing_tree import TiltwingMassGeometry, tiltwing_tree
+from .multibody.tiltwing_tree import tiltwing_tree
 from .plant import Air, Fuselage, Gear, Rotor, Structure, Wing
 
 CLIMB_TRANSITION_S = 0.25  # s: start and end acceleration transitions of the climb's double-S profile
@@ -36,20 +36,7 @@ COLLECTIVE_MODES = {"controller": MODE_FLIGHT, "fixed": MODE_FIXED, "scheduled":
                     "external": MODE_EXTERNAL}
 
 
-def mass_geometry(ac: Aircraft) -> TiltwingMassGeometry:
-    r, b, w, h = ac.rotor, ac.blade, ac.wing, ac.hub
-    return TiltwingMassGeometry(
-        n_blades=r.blades,
-        fuselage_mass=ac.fuselage.mass_kg, fuselage_inertia=np.array(ac.fuselage.inertia_kg_m2, float),
-        wing_mass=w.mass_kg, wing_inertia=np.array(w.inertia_kg_m2, float), wing_cm=tuple(w.cm_offset_m),
-        pivot_height=w.pivot_height_m,
-        hub_mass=h.mass_kg, hub_polar_inertia=h.polar_inertia_kg_m2,
-        hub_transverse_inertia=h.transverse_inertia_kg_m2, hub_distance=h.distance_from_pivot_m,
-        flap_hinge=r.flap_hinge_m, pitch_bearing=r.pitch_bearing_m, lag_hinge=r.lag_hinge_m,
-        flap_link_mass=b.flap_link_mass_kg, pitch_link_mass=b.pitch_link_mass_kg,
-        link_inertia=b.link_inertia_kg_m2, blade_mass=b.mass_kg, blade_cm_radius=ac.blade_cm_radius_m,
-        blade_inertia=tuple(ac.blade_inertia_kg_m2),
-    )
+mass_geometry = Aircraft.mass_geometry  # the tree's plain data (config/aircraft.py)
 
 
 def build_model(ac: Aircraft, sc: Scenario, order: str = "by_blade", collective: str | None = None

@@ -19,10 +19,18 @@ def _plt():
     return plt
 
 
+def _weight_N(ds) -> float:
+    """The aircraft's weight (N) from the results' attributes (older files: mass times standard gravity)."""
+    if "weight_N" in ds.attrs:
+        return float(ds.attrs["weight_N"])
+    from .config import G0
+
+    return float(ds.attrs.get("total_mass_kg", 0.0)) * G0
+
+
 def _events(ds):
     """Times where the wing carries half the weight, and where 99 % of the cruise speed is first reached."""
-    g = 9.80665
-    weight = float(ds.attrs.get("total_mass_kg", 2500.0)) * g
+    weight = _weight_N(ds)
     t = ds.time.values
     wing_z = ds.wing_force_z.values
     i_wing = np.argmax(wing_z > 0.5 * weight) if np.any(wing_z > 0.5 * weight) else None
@@ -60,7 +68,7 @@ def figure_thrust(ds, path: Path):
     t = ds.time.values
     ax.plot(t, ds.thrust.values / 1e3, "k-", lw=0.8, label="rotor thrust T")
     ax.plot(t, ds.thrust_command.values / 1e3, "r--", lw=1.2, label="commanded thrust T*")
-    weight = float(ds.attrs.get("total_mass_kg", 2500.0)) * 9.80665
+    weight = _weight_N(ds)
     ax.axhline(weight / 1e3, color="gray", lw=0.8, ls=":", label="weight")
     ax.set_xlabel("time (s)")
     ax.set_ylabel("thrust (kN)")

@@ -14,7 +14,10 @@ from hypothesis import given, settings, strategies as st
 from scipy.integrate import solve_ivp
 
 from tiltwing.config import load_scenario
-from tiltwing.control.command_filter import A_MAX_DEFAULT, OMEGA_DEFAULT, ZETA_DEFAULT, speed_command_rate
+from tiltwing.control.command_filter import speed_command_rate
+from tiltwing.model import SPEED_FILTER_OMEGA as OMEGA_DEFAULT, SPEED_FILTER_ZETA as ZETA_DEFAULT
+
+A_MAX_DEFAULT = 0.3 * 9.80665  # m/s^2: a slower command than the flight's 0.8 g (A_MAX_FLOWN)
 
 KT = 0.514444
 SC = load_scenario()
@@ -31,7 +34,6 @@ def _run(U0, Ud0, Ut, omega=OMEGA_DEFAULT, zeta=ZETA_DEFAULT, a_max=A_MAX_DEFAUL
 
 
 def test_default_and_shipped_values():
-    assert A_MAX_DEFAULT == pytest.approx(0.3 * 9.80665, rel=1e-15)  # 0.3 g
     assert (OMEGA_DEFAULT, ZETA_DEFAULT) == (2.0, 1.0)  # the flight's filter (model.py)
     assert A_MAX_FLOWN == pytest.approx(0.8 * 9.80665, rel=1e-15)
     assert U_CRUISE == pytest.approx(200 * KT, rel=1e-5)

@@ -73,8 +73,8 @@ CASES = [
      ["controller.thrust_max_N", "1000.0", "> the weight"]),
     ("tilt beyond the joint", "a", "[wing]\ntilt_max_deg = 80.0\n",
      ["conversion.tilt_deg", "85.0", "[-10, 80] deg"]),
-    ("three blades, four initial angles", "a", "[rotor]\nblades = 3\n",
-     ["rig.initial_flap_deg", "3 angles, one per blade", "rotor.blades = 3"]),
+    ("four blades, three initial angles", "s", "[rig]\ninitial_flap_deg = [0.0, 0.0, 0.0]\n",
+     ["rig.initial_flap_deg", "4 angles, one per blade", "rotor.blades = 4", "or [] for 0 on every blade"]),
 ]
 
 

@@ -9,16 +9,21 @@ Blade frame: e1 radial (out), e2 chordwise toward the leading edge, e3 normal (a
 from __future__ import annotations
 
 import math
+from functools import cached_property
 from pathlib import Path
 from typing import Annotated, Literal, Optional
 
 from pydantic import AfterValidator, ValidationInfo, model_validator
 
+import numpy as np
+
 from ..aero.airfoil import PACKAGED_AIRFOILS, load_airfoil, packaged_airfoil_path
 from ..aero.tables import TableError
+from ..multibody.tiltwing_tree import HingeMoments, TiltwingMassGeometry, hinge_moments
 from ._common import (
     DEG,
     EACH_WIND,
+    G0,
     MAX_AREA_M2,
     MAX_DAMPING,
     MAX_DENSITY_KG_M3,
@@ -110,7 +115,7 @@ class Air(ConfigModel):
                              why=WHY_DENSITY)
     speed_of_sound_m_s: Float = F(340.3, "speed of sound a; ISA sea level", "m/s", gt=0,
                                   le=MAX_SPEED_OF_SOUND_M_S, why=WHY_SPEED_OF_SOUND)
-    gravity_m_s2: Float = F(9.80665, "gravitational acceleration g (along -Z)", "m/s^2", ge=0, le=MAX_GRAVITY_M_S2,
+    gravity_m_s2: Float = F(G0, "gravitational acceleration g (along -Z)", "m/s^2", ge=0, le=MAX_GRAVITY_M_S2,
                             why=WHY_GRAVITY)
     wind_m_s: WindVec3 = F((0.0, 0.0, 0.0), "steady wind velocity [X forward, Y left, Z up] in the inertial frame",
                            "m/s", why=WHY_WIND, why_min=WHY_WIND, check=EACH_WIND)
@@ -385,37 +390,45 @@ class Aircraft(ConfigModel):
         """Pitch link centre, midway between pitch bearing and lag hinge, m."""
         return 0.5 * (self.rotor.pitch_bearing_m + self.rotor.lag_hinge_m)
 
-    def _moments_about(self, hinge: float, bodies: list[tuple[float, float, float]]) -> tuple[float, float]:
-        s = sum(m * (r - hinge) for m, r, _ in bodies)
-        i = sum(j + m * (r - hinge) ** 2 for m, r, j in bodies)
-        return s, i
+    def mass_geometry(self) -> TiltwingMassGeometry:
+        """The plain mass and geometry data the tilt-wing tree is built from (SI)."""
+        r, b, w, h = self.rotor, self.blade, self.wing, self.hub
+        return TiltwingMassGeometry(
+            n_blades=r.blades,
+            fuselage_mass=self.fuselage.mass_kg, fuselage_inertia=np.array(self.fuselage.inertia_kg_m2, float),
+            wing_mass=w.mass_kg, wing_inertia=np.array(w.inertia_kg_m2, float), wing_cm=tuple(w.cm_offset_m),
+            pivot_height=w.pivot_height_m,
+            hub_mass=h.mass_kg, hub_polar_inertia=h.polar_inertia_kg_m2,
+            hub_transverse_inertia=h.transverse_inertia_kg_m2, hub_distance=h.distance_from_pivot_m,
+            flap_hinge=r.flap_hinge_m, pitch_bearing=r.pitch_bearing_m, lag_hinge=r.lag_hinge_m,
+            flap_link_mass=b.flap_link_mass_kg, pitch_link_mass=b.pitch_link_mass_kg,
+            link_inertia=b.link_inertia_kg_m2, blade_mass=b.mass_kg, blade_cm_radius=self.blade_cm_radius_m,
+            blade_inertia=tuple(self.blade_inertia_kg_m2),
+        )
 
-    def _flap_bodies(self) -> list[tuple[float, float, float]]:
-        b, li = self.blade, self.blade.link_inertia_kg_m2
-        return [(b.flap_link_mass_kg, self.flap_link_cm_radius_m, li),
-                (b.pitch_link_mass_kg, self.pitch_link_cm_radius_m, li),
-                (b.mass_kg, self.blade_cm_radius_m, self.blade_inertia_kg_m2[1])]
+    @cached_property
+    def _hinges(self) -> HingeMoments:
+        return hinge_moments(self.mass_geometry())
 
     @property
     def flap_first_moment_kg_m(self) -> float:
-        """S_beta: first mass moment of links + blade about the flap hinge, kg m."""
-        return self._moments_about(self.rotor.flap_hinge_m, self._flap_bodies())[0]
+        """S_beta: first mass moment of links + blade about the flap hinge, kg m (from the tree)."""
+        return float(self._hinges.S_beta)
 
     @property
     def flap_inertia_kg_m2(self) -> float:
-        """I_beta: second mass moment of links + blade about the flap hinge, kg m^2."""
-        return self._moments_about(self.rotor.flap_hinge_m, self._flap_bodies())[1]
+        """I_beta: second mass moment of links + blade about the flap hinge, kg m^2 (from the tree)."""
+        return float(self._hinges.I_beta)
 
     @property
     def lag_first_moment_kg_m(self) -> float:
-        """S_zeta: first mass moment of the blade about the lag hinge, kg m."""
-        return self.blade.mass_kg * (self.blade_cm_radius_m - self.rotor.lag_hinge_m)
+        """S_zeta: first mass moment of the blade about the lag hinge, kg m (from the tree)."""
+        return float(self._hinges.S_zeta)
 
     @property
     def lag_inertia_kg_m2(self) -> float:
-        """I_zeta: blade inertia about the lag hinge, kg m^2."""
-        d = self.blade_cm_radius_m - self.rotor.lag_hinge_m
-        return self.blade_inertia_kg_m2[2] + self.blade.mass_kg * d * d
+        """I_zeta: blade inertia about the lag hinge, kg m^2 (from the tree)."""
+        return float(self._hinges.I_zeta)
 
     # ---- rotor numbers ---------------------------------------------------------------------------------
     @property

@@ -7,7 +7,7 @@ from .collective import (
     collective_thrust_slope,
     thrust_coefficient,
 )
-from .command_filter import A_MAX_DEFAULT, speed_command_rate
+from .command_filter import speed_command_rate
 from .guidance import (
     ThrustLaw,
     altitude_gains,
@@ -22,7 +22,6 @@ from .schedules import altitude_command, ramp_constant_rate, smooth_step, spin_u
 
 __all__ = [
     "CollectiveLaw",
-    "A_MAX_DEFAULT",
     "ThrustLaw",
     "advance_ratio",
     "altitude_command",

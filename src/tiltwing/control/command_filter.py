@@ -30,15 +30,6 @@ import math
 
 import numba
 
-G0 = 9.80665
-A_MAX_DEFAULT = 0.3 * G0
-"""Default command acceleration limit, 0.3 g (m/s^2)."""
-OMEGA_DEFAULT = 2.0
-"""Default filter natural frequency (rad/s)."""
-ZETA_DEFAULT = 1.0
-"""Default filter damping (critical: no overshoot)."""
-
-
 @numba.njit(cache=True)
 def speed_command_rate(U_c, U_c_dot, U_target, omega, zeta, a_max):
     """(dU_c/dt, dU_c_dot/dt) of the tanh-saturated second-order speed-command filter."""

@@ -67,7 +67,7 @@ from numba import njit
 
 from . import kernels as K
 from .kernels import _cross
-from .tree import TreeModel
+from .tree import STANDARD_GRAVITY, TreeModel
 
 PRISMATIC = 1
 
@@ -541,7 +541,7 @@ def absolute_joint_accelerations(tree, d, ad, qddot, lam):
 class AbsoluteSystem:
     """Python API (allocating, for tests and inspection) of the absolute-coordinate formulation."""
 
-    def __init__(self, tree: TreeModel, gravity=(0.0, 0.0, -9.80665)):
+    def __init__(self, tree: TreeModel, gravity=STANDARD_GRAVITY):
         self.tree = tree
         self.n = len(tree.parent)
         self.data = K.make_data(self.n)

@@ -9,11 +9,11 @@ from __future__ import annotations
 import numpy as np
 
 from . import kernels as K
-from .tree import TreeModel
+from .tree import STANDARD_GRAVITY, TreeModel
 
 
 class MultibodySystem:
-    def __init__(self, tree: TreeModel, gravity=(0.0, 0.0, -9.80665)):
+    def __init__(self, tree: TreeModel, gravity=STANDARD_GRAVITY):
         self.tree = tree
         self.n = len(tree.parent)
         self.data = K.make_data(self.n)

@@ -21,6 +21,7 @@ Blade frame at zero joint angles: e1 = r (radial out), e2 = t = n x r (toward th
 from __future__ import annotations
 
 import math
+from collections import namedtuple
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -155,3 +156,30 @@ def tiltwing_tree(g: TiltwingMassGeometry, order: str = "by_blade") -> Tree:
         for k in range(nb):
             blade(k, pitches[k])
     return t
+
+
+HingeMoments = namedtuple("HingeMoments", ["S_beta", "I_beta", "S_zeta", "I_zeta"])
+"""First (kg m) and second (kg m^2) mass moments of what a blade's flap and lag hinges carry, about them."""
+
+
+def hinge_moments(g: TiltwingMassGeometry) -> HingeMoments:
+    """The blade's hinge mass moments, from the compiled tree itself at zero joint angles.
+
+    I_j = Mhat[j, j] (the inertia of everything outboard of hinge j about its axis), S_j = |Q_j| / a for a unit
+    acceleration field a normal to the hinge axis and the blade (the static moment that gravity or the
+    centrifugal field acts through): along the shaft for the flap hinge, along the blade's in-plane tangent
+    for the lag hinge. These are the numbers of the Lock number and the flap and lag frequencies, so they
+    describe the very bodies the simulation flies.
+    """
+    from .system import MultibodySystem
+
+    tree = tiltwing_tree(g)
+    names = tree.coordinate_names
+    sys_ = MultibodySystem(tree.compile(), gravity=(0.0, 0.0, 0.0))
+    q = np.zeros(len(names))
+    M = sys_.mass_matrix(q)
+    b, z = names.index("beta_0"), names.index("zeta_0")
+    t0 = np.cross([0.0, 0.0, 1.0], rot_z(math.pi) @ np.array([1.0, 0.0, 0.0]))  # blade 0's tangent t = n x r
+    Q_b = sys_.generalized_forces(q, np.zeros_like(q), gravity=(0.0, 0.0, -1.0))[b]
+    Q_z = sys_.generalized_forces(q, np.zeros_like(q), gravity=tuple(t0))[z]
+    return HingeMoments(S_beta=abs(Q_b), I_beta=M[b, b], S_zeta=abs(Q_z), I_zeta=M[z, z])

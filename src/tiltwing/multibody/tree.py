@@ -29,6 +29,8 @@ import numpy as np
 
 REVOLUTE = 0
 PRISMATIC = 1
+STANDARD_GRAVITY = (0.0, 0.0, -9.80665)
+"""m/s^2, inertial Z up: the default gravity of the Python-side systems (the model takes the aircraft's)."""
 JOINT_TYPES = {"revolute": REVOLUTE, "prismatic": PRISMATIC}
 
 # The compiled tree: flat float64/int64 arrays, passed as one tuple to the Numba kernels.
