@@ -48,7 +48,7 @@ def make_work(m: Model, n_diag: int) -> Work:
     )
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def rhs(m, w, t, y):
     """dy/dt of the closed loop into w.ydot; outputs into w.diag."""
     r = references(m.schedule, t)

@@ -58,7 +58,7 @@ References = namedtuple("References", ["tilt", "tilt_rate", "tilt_acc", "azimuth
                                        "yc", "yc_rate", "yc_acc", "phase"])
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def flight_phase(sch, t):
     """0 ground/spin-up, 1 climb, 2 hover, 3 conversion, 4 cruise."""
     if t < sch.t_climb0:
@@ -72,7 +72,7 @@ def flight_phase(sch, t):
     return 4
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def references(sch, t):
     """The scheduled references at time t: wing tilt, rotor azimuth and speed, desired altitude, phase."""
     if sch.tilt_locked:
@@ -89,7 +89,7 @@ def references(sch, t):
     return References(d, dd, ddd, psi, om, om_d, yc, yc_d, yc_dd, flight_phase(sch, t))
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def scheduled_collective(tab, t):
     """Collective (rad) of the piecewise-linear schedule tab (n, 2) = (t [s], theta [rad]), held at the ends."""
     n = tab.shape[0]
@@ -102,7 +102,7 @@ def scheduled_collective(tab, t):
     return tab[n - 1, 1]
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def thrust_demand(m, w, y, r):
     """The commanded thrust of the phase (control/guidance.py) into w.diag; returns C_T*."""
     a, c, g = m.addr, m.control, w.diag
@@ -120,7 +120,7 @@ def thrust_demand(m, w, y, r):
     return CT_cmd
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def collective_demand(m, w, t, y, r, CT_cmd):
     """(theta0_ddot [rad/s^2], limit flag) of the collective mode."""
     a, c, g = m.addr, m.control, w.diag
@@ -138,7 +138,7 @@ def collective_demand(m, w, t, y, r, CT_cmd):
     return wn * wn * (ref - theta0) - 2.0 * wn * theta0_d, 0
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def controller_output(m, w, t, y, r):
     """u into w.u from the references r and the plant's outputs; the controller's outputs into w.diag."""
     g = w.diag
@@ -159,7 +159,7 @@ def controller_output(m, w, t, y, r):
     g[OUT.phase] = r.phase
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def controller_rates(m, w, y):
     """d/dt (U_c, U_c_dot) into w.ydot: slaved to the flight speed, then the speed-command filter."""
     a, c = m.addr, m.control

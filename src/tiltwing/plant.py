@@ -57,7 +57,7 @@ Gear = namedtuple("Gear", ["k_z", "c_z", "k_x", "c_x", "p_ref", "x0"])
 """gear stiffness and damping along Z and X (N/m, N s/m), brake fade length (m), brake anchor x (m)."""
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def kinematics(m, w, y):
     """Stage 1: positions, velocities, Bdot qdot and Mhat of every body; applied loads cleared."""
     a = m.addr
@@ -75,7 +75,7 @@ def kinematics(m, w, y):
         w.q_joint[i] = 0.0
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def rotor_loads(m, w, y, xadot):
     """Stage 2: blade loads applied at the blade CMs; thrust, hub flow and rotor forces into w.diag."""
     a, d, g = m.addr, w.tree_data, w.diag
@@ -126,7 +126,7 @@ def rotor_loads(m, w, y, xadot):
     g[OUT.rotor_H] = math.sqrt(max(0.0, rFx * rFx + rFz * rFz - thrust * thrust))
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def wing_stage(m, w):
     """Stage 3a: wing loads at the aerodynamic centre, applied to the wing body; lift, drag, alpha into diag."""
     a, d, g = m.addr, w.tree_data, w.diag
@@ -165,7 +165,7 @@ def wing_stage(m, w):
     g[OUT.wing_Fz] = Fw[2]
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def fuselage_stage(m, w):
     """Stage 3b: flat-plate fuselage drag at the fuselage CM."""
     a, d = m.addr, w.tree_data
@@ -180,7 +180,7 @@ def fuselage_stage(m, w):
     w.diag[OUT.fus_Fz] = Ff[2]
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def structure_stage(m, w, y):
     """Stage 4: lag dampers and springs, flap stops, landing gear, as generalized joint forces."""
     a, s, gr = m.addr, m.structure, m.gear
@@ -196,7 +196,7 @@ def structure_stage(m, w, y):
     w.diag[OUT.gear_Fz] = Fz
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def plant_loads(m, w, y):
     """Stages 1-5: everything of dx/dt that does not depend on u; outputs into w.diag."""
     a = m.addr
@@ -221,7 +221,7 @@ def plant_loads(m, w, y):
                                        m.rotor.radius, m.rotor.apparent_mass)
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def plant_accelerations(m, w, y, u):
     """Stage 6: qddot and the multipliers from the driven solve with inputs u; qdot, qddot into w.ydot."""
     a = m.addr
@@ -241,7 +241,7 @@ def plant_accelerations(m, w, y, u):
         g[PITCH_LINK_OUT + k] = w.lam[a.pitch[k]]
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def plant_derivatives(m, w, y, u):
     """dx/dt = f(x, u) of the plant into w.ydot (the controller's block of w.ydot is left untouched)."""
     plant_loads(m, w, y)

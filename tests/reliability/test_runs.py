@@ -134,9 +134,9 @@ def test_crash_in_the_run_exit_1_with_log(tmp_path, run_main, monkeypatch):
 
 def test_simulation_bugs_are_not_hidden(tmp_path, run_main, monkeypatch):
     """TILTWING_DEBUG=1 lets the exception through (developers get the traceback)."""
-    import tiltwing.health as health
+    from tiltwing.timeloop import Simulation
 
-    monkeypatch.setattr(health, "warm_up", lambda sim: 1 / 0)
+    monkeypatch.setattr(Simulation, "warm_up", lambda sim: 1 / 0)
     monkeypatch.setenv("TILTWING_DEBUG", "1")
     s = write(tmp_path / "s.toml", toml_of(scenario_dict(end_time_s=1.0)))
     from tiltwing import cli as cli_mod
