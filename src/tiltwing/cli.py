@@ -374,8 +374,25 @@ def _after_run(args, scenario, out: Path, nc: Path, sim, monitor) -> int:
     if not args.no_plots:
         write_figures(ds, out)
     summary(ds, sim.wall, sys.stdout)
+    _criteria(ds, scenario, sys.stdout)
     _warning_totals(monitor, nc)
     return EXIT_OK
+
+
+def _criteria(ds, scenario, stream) -> None:
+    """The Table 1 criteria of a free flight flown by the controller: met, or which were not and by how much."""
+    if scenario.rig.mode != "free" or scenario.rig.collective != "controller" or not scenario.rig.controller_enabled:
+        return
+    from .mission import criteria
+
+    results = criteria(ds, scenario)
+    missed = [c for c in results if not c.ok]
+    if not missed:
+        stream.write(f"mission criteria: all {len(results)} met (tiltwing.mission)\n")
+        return
+    stream.write(f"mission criteria: {len(missed)} of {len(results)} NOT MET:\n")
+    for c in missed:
+        stream.write(f"  {c.line()}\n")
 
 
 def summary(ds, wall: float, stream) -> None:
