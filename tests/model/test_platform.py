@@ -71,7 +71,7 @@ def test_five_blades_fly_the_mission(five_blades):
 
 def test_three_blades_miss_only_the_climb(three_blades):
     """Only rotor.blades = 3 changed: solidity drops by 25 %, so does the thrust limit (C_T/sigma = 0.16,
-    52.7 kN), below what the 4 s climb asks at its start (2.8 weights = 55 kN): the thrust command is held
+    52.9 kN), below what the 4 s climb asks at its start (2.79 weights = 53.5 kN): the thrust command is held
     at its limit, the climb lags and the hover misses 200 ft by more than 3 ft. The rest of the mission holds
     (docs/model.md, "Blade count")."""
     ds = three_blades
