@@ -15,6 +15,7 @@ SCRIPTS = [
     ("Right-hand side split", "bench_rhs.py", []),
     ("Scaling with blades and Gauss points", "bench_scaling.py", ["--plot", "docs/figures/perf_scaling.png"]),
     ("The paper's flight: warm, cold, memory", "bench_flight.py", ["--runs", "3"]),
+    ("The flight against the baseline commit, side by side", "bench_baseline.py", ["--runs", "5"]),
 ]
 
 if __name__ == "__main__":
