@@ -28,6 +28,16 @@ def at(ds, name, t):
     return float(np.interp(t, ds.time.values, ds[name].values))
 
 
+def test_regression_anchor(flight):
+    """The project's regression anchor (docs/mission.md): the packaged flight's numbers as they were before
+    the platform refactor, within 0.1 % (measured: equal to 1e-13)."""
+    ds = flight
+    assert at(ds, "altitude_ft", 12.0) == pytest.approx(200.09, rel=1e-3)
+    assert at(ds, "speed_kt", 30.0) == pytest.approx(199.41, rel=1e-3)
+    assert at(ds, "altitude_ft", 30.0) == pytest.approx(262.3, rel=1e-3)
+    assert float(ds.thrust.max()) / 1e3 == pytest.approx(68.07, rel=1e-3)
+
+
 def test_spin_up_on_the_ground_and_lift_off_after_6_s(flight):
     ds = flight
     t = ds.time.values
