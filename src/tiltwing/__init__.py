@@ -19,7 +19,7 @@ del _configure_cache
 __version__ = "0.1.0"
 
 __all__ = ["simulate", "load_aircraft", "load_scenario", "aircraft_from_dict", "scenario_from_dict",
-           "write_figures", "__version__"]
+           "write_figures", "sweep", "__version__"]
 
 from .config import aircraft_from_dict, load_aircraft, load_scenario, scenario_from_dict  # noqa: E402
 
@@ -32,4 +32,8 @@ def __getattr__(name):  # lazy: matplotlib only when figures are asked for
         from .plots import write_figures
 
         return write_figures
+    if name == "sweep":  # flight sweeps on Dask (imports Dask only when a sweep runs)
+        import importlib
+
+        return importlib.import_module(".sweep", __name__)
     raise AttributeError(f"module 'tiltwing' has no attribute {name!r}")

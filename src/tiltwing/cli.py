@@ -1,4 +1,4 @@
-"""Command line: ``tiltwing fly``, ``tiltwing plot``, ``tiltwing config``.
+"""Command line: ``tiltwing fly``, ``tiltwing plot``, ``tiltwing config``, ``tiltwing sweep``.
 
 Exit codes (docs/reliability.md):
   0   success
@@ -454,6 +454,13 @@ def cmd_config(args) -> int:
     return EXIT_OK
 
 
+def cmd_sweep(args) -> int:
+    """``tiltwing sweep``: flight sweeps on Dask (tiltwing/sweep/command.py)."""
+    from .sweep.command import run_command
+
+    return run_command(args)
+
+
 def _positive(text: str) -> float:
     try:
         v = float(text)
@@ -488,6 +495,16 @@ def parser() -> argparse.ArgumentParser:
     c.add_argument("-o", "--output", help="write to this file instead of standard output")
     c.add_argument("--overwrite", action="store_true")
     c.set_defaults(fn=cmd_config)
+    w = sub.add_parser("sweep", help="fly a sweep of cases on Dask (grid, list or random samples; docs/sweep.md)")
+    w.add_argument("sweep", help="sweep TOML file")
+    w.add_argument("--scheduler", metavar="ADDRESS", help="a running Dask scheduler, tcp://host:port "
+                   "(default: a LocalCluster on this machine)")
+    w.add_argument("--workers", type=int, metavar="N", help="worker processes of the LocalCluster (default: cores)")
+    w.add_argument("--out", metavar="DIR", help="output folder (default: sweep-<file name>); a rerun into the same "
+                   "folder flies only the missing cases")
+    w.add_argument("--no-plots", action="store_true", help="do not draw the summary figures")
+    w.add_argument("--quiet", action="store_true", help="no progress bar")
+    w.set_defaults(fn=cmd_sweep)
     return ap
 
 
