@@ -248,10 +248,12 @@ def write_histories(spec: SweepSpec, out: Path) -> Path | None:
             parts.append(h.expand_dims(case=[c.index]))
     if not parts:
         return None
+    if len({h.sizes.get("time", 0) for h in parts}) > 1:  # a failed run is shorter: pad with NaN, so no integers
+        parts = [h.map(lambda v: v.astype(np.float64) if np.issubdtype(v.dtype, np.integer) else v) for h in parts]
     ds = xr.concat(parts, dim="case", join="outer", combine_attrs="drop", data_vars="all", coords="different",
                    compat="equals")
     store = out / HISTORIES
-    ds.to_zarr(store, mode="w", consolidated=False)
+    ds.to_zarr(store, mode="w", zarr_format=2, consolidated=True)
     return store
 
 
