@@ -1,0 +1,89 @@
+"""Linearisation of the plant about an operating point: dx/dt = A dx + B du over the free states (glue).
+
+The plant (plant.py) is dx/dt = f(x, u) with x = (q, qdot, aero, inflow) and u the accelerations of the driving
+constraints (layout.INPUTS, rad/s^2). Driven and clamped coordinates follow their inputs exactly, so they are
+removed: the free states are the free coordinates and their rates, every section state and the inflow. By
+central differences of f (the compiled ``plant_derivatives``, nothing re-derived):
+
+    A[:, j] = (f(x + e_j h_j, u) - f(x - e_j h_j, u)) / (2 h_j),   h_j = step (1 + |x_j|)
+    B[:, i] = (f(x, u + e_i k) - f(x, u - e_i k)) / (2 k),          k = step (1 + |u_i|)
+
+The truncation error is O(h^2) and the round-off O(eps |f| / h): ``step`` = 1e-6 balances them for states of
+order one; ``step_study`` reports the change of A between two steps. Eigenvalues s = sigma + i omega give the
+modal frequency |s| (rad/s) and damping ratio -sigma / |s|. Units: SI (the states' own).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .assembly import make_work
+from .layout import DRIVE_FREE, INPUTS
+from .plant import plant_derivatives
+
+
+@dataclass(frozen=True)
+class Linearization:
+    A: np.ndarray  #: (n, n) over the free states, 1/s
+    B: np.ndarray  #: (n, n_u), per input (rad/s^2)
+    states: tuple  #: names of the free states (rows and columns of A)
+    inputs: tuple  #: names of the inputs (columns of B)
+    index: np.ndarray  #: positions of the free states in the full state vector y
+
+    def eigen(self):
+        """(eigenvalues, frequency |s| rad/s, damping ratio -Re s / |s|), sorted by frequency."""
+        s = np.linalg.eigvals(self.A)
+        s = s[np.argsort(np.abs(s))]
+        mag = np.abs(s)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            zeta = np.where(mag > 0.0, -s.real / mag, 0.0)
+        return s, mag, zeta
+
+
+def free_state_index(layout) -> np.ndarray:
+    """Positions in y of the plant's free states: free coordinates and their rates, aero, inflow."""
+    free = np.flatnonzero(layout.addr.drive == DRIVE_FREE)
+    b = layout.blocks
+    return np.concatenate([b["q"].start + free, b["qdot"].start + free,
+                           np.arange(b["aero"].start, b["aero"].stop), np.arange(b["inflow"].start, b["inflow"].stop)])
+
+
+def linearize(sim, y=None, u=None, step: float = 1e-6) -> Linearization:
+    """A and B of the plant of ``sim`` (a timeloop.Simulation) about state y (default: its current state) and
+    inputs u (default: zero accelerations, i.e. the drives at constant rate)."""
+    m, lay = sim.model, sim.layout
+    y0 = np.array(sim.y if y is None else y, float)
+    u0 = np.zeros(len(INPUTS)) if u is None else np.asarray(u, float)
+    w = make_work(m, lay.n_diag)
+    idx = free_state_index(lay)
+
+    def f(y, u):
+        plant_derivatives(m, w, y, u)
+        return w.ydot[idx].copy()
+
+    n = len(idx)
+    A = np.zeros((n, n))
+    for j, k in enumerate(idx):
+        h = step * (1.0 + abs(y0[k]))
+        yp, ym = y0.copy(), y0.copy()
+        yp[k] += h
+        ym[k] -= h
+        A[:, j] = (f(yp, u0) - f(ym, u0)) / (2.0 * h)
+    B = np.zeros((n, len(u0)))
+    for i in range(len(u0)):
+        k = step * (1.0 + abs(u0[i]))
+        up, um = u0.copy(), u0.copy()
+        up[i] += k
+        um[i] -= k
+        B[:, i] = (f(y0, up) - f(y0, um)) / (2.0 * k)
+    names = lay.state_names()
+    return Linearization(A=A, B=B, states=tuple(names[k] for k in idx), inputs=INPUTS, index=idx)
+
+
+def step_study(sim, y=None, u=None, steps=(1e-5, 1e-6, 1e-7)) -> dict:
+    """max |A(step) - A(next step)| / max |A| for successive steps: how well the differences have converged."""
+    As = [linearize(sim, y, u, s).A for s in steps]
+    scale = max(np.abs(As[-1]).max(), 1e-300)
+    return {(a, b): float(np.abs(x - z).max() / scale) for (a, x), (b, z) in zip(zip(steps, As), zip(steps[1:], As[1:]))}

@@ -1,0 +1,61 @@
+"""Linearisation of the plant (linear.py) against the analytic blade frequencies: the whirl tower in vacuum,
+rotor held at 40 rad/s, collective 0. In joint coordinates each blade's flap and lag are rotating-frame
+coordinates, so about a steady state at constant Omega the plant is time-invariant and A's eigenvalues are the
+rotating-frame modes: flap nu_beta Omega undamped, lag sqrt(nu_zeta^2 Omega^2 + k/I_zeta) with the damper's
+ratio (config.Aircraft: from the tree's hinge moments, Johnson, Helicopter Theory, ch. 9)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from model_runs import OMEGA
+from tiltwing.config import scenario_from_dict
+from tiltwing.linear import linearize, step_study
+from tiltwing.timeloop import Simulation
+
+
+@pytest.fixture(scope="module")
+def vacuum(aircraft):
+    sc = scenario_from_dict({"spin_up": {"rotor_speed_rad_s": OMEGA},
+                             "rig": {"mode": "whirl_tower", "vacuum": True, "rotor_speed": "held",
+                                     "collective": "fixed", "fixed_collective_deg": 0.0}})
+    # about the undeflected rotor at constant speed: in vacuum the blade's own weight is the only load off
+    # this state, and its moment about the flap hinge changes with beta only at second order
+    sim = Simulation(aircraft, sc)
+    return sim, linearize(sim)
+
+
+def modes(lin):
+    s, f, z = lin.eigen()
+    keep = f > 1.0  # the frozen section states and the inflow are exact zeros in vacuum
+    return s[keep], f[keep], z[keep]
+
+
+def test_flap_and_lag_frequencies_and_lag_damping(aircraft, vacuum):
+    sim, lin = vacuum
+    s, f, z = modes(lin)
+    nb = sim.layout.n_blades
+    flap = aircraft.flap_frequency_per_rev * OMEGA
+    lag = aircraft.lag_frequency_rad_s(OMEGA)
+    f_flap = f[np.abs(z) < 1e-6]  # undamped in vacuum
+    assert len(f_flap) == 2 * nb
+    # measured -6e-5: the slender-blade formula of the configuration leaves out the (A + B - C)/B term
+    assert np.allclose(f_flap, flap, rtol=5e-4), (f_flap, flap)
+    f_lag, z_lag = f[np.abs(z) > 1e-3], z[np.abs(z) > 1e-3]
+    assert len(f_lag) == 2 * nb
+    assert np.allclose(f_lag, lag, rtol=1e-6), (f_lag, lag)  # measured 1e-9
+    assert np.allclose(z_lag, aircraft.lag_damping_ratio(OMEGA), rtol=1e-6)
+
+
+def test_inputs_enter_as_the_drives_prescribe(vacuum):
+    """B: every column finite; the tilt input does nothing on the whirl tower (the wing is clamped)."""
+    _, lin = vacuum
+    assert np.all(np.isfinite(lin.B))
+    assert np.all(lin.B[:, lin.inputs.index("tilt")] == 0.0)
+
+
+def test_step_study_converges(vacuum):
+    sim, _ = vacuum
+    study = step_study(sim)
+    assert min(study.values()) < 1e-6, study
