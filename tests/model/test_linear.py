@@ -59,3 +59,26 @@ def test_step_study_converges(vacuum):
     sim, _ = vacuum
     study = step_study(sim)
     assert min(study.values()) < 1e-6, study
+
+
+def test_hover_flap_damping_follows_the_lock_number(aircraft):
+    """Whirl tower in hover at 8 deg collective, linearised about the state after 3 s: the cyclic and
+    reactionless flap modes (those the uniform inflow does not couple) have the damping ratio of the classical
+    Lock-number theory, gamma / (16 nu_beta) (Johnson, Helicopter Theory, ch. 9; gamma with a = 2 pi), within
+    10 % as issue 11 asks. Measured: 0.415 against 0.424 (-2 %): the tabulated slope 6.30/rad and
+    compressibility raise the aerodynamic damping, the 15 % root cut-out and the hinge offset lower it."""
+    sc = scenario_from_dict({"solver": {"end_time_s": 3.0}, "spin_up": {"rotor_speed_rad_s": OMEGA},
+                             "rig": {"mode": "whirl_tower", "rotor_speed": "held", "collective": "fixed",
+                                     "fixed_collective_deg": 8.0}})
+    sim = Simulation(aircraft, sc)
+    sim.run_chunk(sim.n_steps)
+    s, f, z = linearize(sim).eigen()
+    nb = sim.layout.n_blades
+    osc = (np.abs(s.imag) > 1.0) & (f > 0.8 * aircraft.flap_frequency_per_rev * OMEGA)
+    # the flap modes: n_b - 1 conjugate pairs sharing one value, the collective one apart (inflow)
+    values, counts = np.unique(np.round(s[osc], 6), return_counts=True)
+    cyclic = values[counts == nb - 1]
+    assert len(cyclic) == 2, values
+    zeta = -cyclic.real / np.abs(cyclic)
+    theory = aircraft.lock_number / (16.0 * aircraft.flap_frequency_per_rev)
+    assert np.allclose(zeta, theory, rtol=0.1), (zeta, theory)
