@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 
 FIGURE = "sweep_metrics.png"
-FAILED = "failed_cases.md"
+FAILED = "failed_cases.txt"
 
 
 def failed_table(ds) -> str:
@@ -29,7 +29,7 @@ def failed_table(ds) -> str:
 
 def write_figures(ds, out) -> list[Path]:
     """sweep_metrics.png (rows: metrics, columns: swept fields; failed cases as red crosses at their
-    swept value on the axis floor) and failed_cases.md. Returns the paths written."""
+    swept value on the axis floor) and failed_cases.txt. Returns the paths written."""
     import matplotlib
 
     matplotlib.use("Agg")

@@ -298,6 +298,17 @@ def _random(p: _Problems, raw: Any, known: list[str]) -> tuple[list[str], list[d
         dists[name] = dict(d)
     if p.items:
         return list(flat), [], {}
+    fields, cols = _draw(p, dists, seed, n)
+    if cols is None:
+        return fields, [], {}
+    cases = [{name: float(cols[name][i]) for name in fields} for i in range(n)]
+    return fields, cases, {"seed": seed, "n": n}
+
+
+def _draw(p: _Problems, dists: dict, seed: int, n: int):
+    """The samples of every field, in file order from one stream: they depend only on the seed and the file."""
+    import numpy as np
+
     rng = np.random.default_rng(seed)
     fields = list(dists)
     cols = {}
@@ -316,11 +327,10 @@ def _random(p: _Problems, raw: Any, known: list[str]) -> tuple[list[str], list[d
                 else:
                     p.add(f"random.fields.{name}", f"bounds [low, high] = [{lo:g}, {hi:g}] that hold a "
                           "reasonable part of the normal distribution (10000 draws fell outside)")
-                    return fields, [], {}
+                    return fields, None
                 out[i] = x
             cols[name] = out
-    cases = [{name: float(cols[name][i]) for name in fields} for i in range(n)]
-    return fields, cases, {"seed": seed, "n": n}
+    return fields, cols
 
 
 def _case_key(aircraft, scenario, metrics: list[str], keep: bool) -> str:
@@ -335,23 +345,8 @@ def _value_label(values: dict[str, Any]) -> str:
     return ", ".join(f"{k} = {toml_repr(v)}" for k, v in values.items())
 
 
-def spec_from_dict(data: dict, source: str = "<sweep>", base_dir: str | Path | None = None) -> SweepSpec:
-    """Validate a dict shaped like the sweep TOML. Raises ConfigError listing every problem."""
-    base_dir = Path(base_dir) if base_dir else Path.cwd()
-    p = _Problems(source)
-    if not isinstance(data, dict):
-        p.add("", "a table", data, kind="type")
-        p.raise_if_any()
-    _unknown_keys(p, data, TOP_KEYS, "")
-
-    base = data.get("base", {})
-    if not isinstance(base, dict):
-        p.add("base", "a table with aircraft and scenario", base, kind="type")
-        base = {}
-    _unknown_keys(p, base, ROOTS, "base")
-    aircraft = _base(p, base.get("aircraft"), "aircraft", base_dir)
-    scenario = _base(p, base.get("scenario"), "scenario", base_dir)
-
+def _options(p: _Problems, data: dict):
+    """[metrics] and [run]: metric names, keep_histories, timeout_s, invalid_cases."""
     metrics_t = data.get("metrics", {})
     if not isinstance(metrics_t, dict):
         p.add("metrics", "a table with names and keep_histories", metrics_t, kind="type")
@@ -389,6 +384,72 @@ def spec_from_dict(data: dict, source: str = "<sweep>", base_dir: str | Path | N
               suggestions=tuple(difflib.get_close_matches(str(invalid), INVALID_CASES, n=1)))
         invalid = "refuse"
 
+    return names, keep, timeout, invalid
+
+
+def _build_case(p: _Problems, i: int, values: dict, base_dicts: dict, mode: str, invalid: str, names: list,
+                keep: bool, base_dir: Path, source: str) -> Case:
+    """One case: the base with its values, through the configuration checks (refused: a problem, or recorded)."""
+    case = Case(i, values)
+    d = copy.deepcopy(base_dicts)
+    for name, v in values.items():
+        _set(d, name, v)
+    label = f"case {i} ({_value_label(values)})"
+    errs = []
+    a = s = None
+    try:
+        a = aircraft_from_dict(d["aircraft"], source=f"{label} aircraft", base_dir=base_dir)
+    except ConfigError as e:
+        errs += [(f"aircraft.{q.path}", q) for q in e.problems]
+    try:
+        s = scenario_from_dict(d["scenario"], source=f"{label} scenario")
+    except ConfigError as e:
+        errs += [(f"scenario.{q.path}", q) for q in e.problems]
+    if a is not None and s is not None:
+        try:
+            check_compatible(a, s, "the aircraft", "the scenario")
+        except ConfigError as e:
+            errs += [(f"{'aircraft' if q.file == 'the aircraft' else 'scenario'}.{q.path}", q)
+                     for q in e.problems]
+    if errs:
+        msgs = []
+        for dotted, q in errs:
+            where = {"grid": f"grid.{dotted}", "case": f"case[{i}].{dotted}",
+                     "random": f"random.fields.{dotted}"}[mode] if dotted in values else dotted
+            value = values.get(dotted, q.value)
+            msgs.append((where, value, q))
+        case.refused = "; ".join(f"{dotted}: {q.describe()}" for dotted, q in errs)
+        if invalid == "refuse":
+            for where, value, q in msgs:
+                p.items.append(Problem(source, where, f"{q.expected} (refused in case {i}: "
+                                       f"{_value_label(values)})", value, q.suggestions,
+                                       kind=q.kind if q.kind != "unknown_key" else "value"))
+    else:
+        case.aircraft, case.scenario = a, s
+        case.key = _case_key(a, s, names, keep)
+    if not case.key:
+        case.key = hashlib.sha256(json.dumps([values, case.refused], default=str).encode()).hexdigest()[:20]
+    return case
+
+
+def spec_from_dict(data: dict, source: str = "<sweep>", base_dir: str | Path | None = None) -> SweepSpec:
+    """Validate a dict shaped like the sweep TOML. Raises ConfigError listing every problem."""
+    base_dir = Path(base_dir) if base_dir else Path.cwd()
+    p = _Problems(source)
+    if not isinstance(data, dict):
+        p.add("", "a table", data, kind="type")
+        p.raise_if_any()
+    _unknown_keys(p, data, TOP_KEYS, "")
+
+    base = data.get("base", {})
+    if not isinstance(base, dict):
+        p.add("base", "a table with aircraft and scenario", base, kind="type")
+        base = {}
+    _unknown_keys(p, base, ROOTS, "base")
+    aircraft = _base(p, base.get("aircraft"), "aircraft", base_dir)
+    scenario = _base(p, base.get("scenario"), "scenario", base_dir)
+
+    names, keep, timeout, invalid = _options(p, data)
     modes = [k for k in ("grid", "case", "random") if k in data]
     if not modes:
         p.add("", "one of [grid], [[case]] or [random] to say which cases to fly", kind="value")
@@ -409,48 +470,8 @@ def spec_from_dict(data: dict, source: str = "<sweep>", base_dir: str | Path | N
         fields, raw_cases, extra = _random(p, data["random"], known)
     p.raise_if_any()
 
-    cases = []
-    for i, values in enumerate(raw_cases):
-        case = Case(i, values)
-        d = copy.deepcopy(base_dicts)
-        for name, v in values.items():
-            _set(d, name, v)
-        label = f"case {i} ({_value_label(values)})"
-        errs = []
-        a = s = None
-        try:
-            a = aircraft_from_dict(d["aircraft"], source=f"{label} aircraft", base_dir=base_dir)
-        except ConfigError as e:
-            errs += [(f"aircraft.{q.path}", q) for q in e.problems]
-        try:
-            s = scenario_from_dict(d["scenario"], source=f"{label} scenario")
-        except ConfigError as e:
-            errs += [(f"scenario.{q.path}", q) for q in e.problems]
-        if a is not None and s is not None:
-            try:
-                check_compatible(a, s, "the aircraft", "the scenario")
-            except ConfigError as e:
-                errs += [(f"{'aircraft' if q.file == 'the aircraft' else 'scenario'}.{q.path}", q)
-                         for q in e.problems]
-        if errs:
-            msgs = []
-            for dotted, q in errs:
-                where = {"grid": f"grid.{dotted}", "case": f"case[{i}].{dotted}",
-                         "random": f"random.fields.{dotted}"}[mode] if dotted in values else dotted
-                value = values.get(dotted, q.value)
-                msgs.append((where, value, q))
-            case.refused = "; ".join(f"{dotted}: {q.describe()}" for dotted, q in errs)
-            if invalid == "refuse":
-                for where, value, q in msgs:
-                    p.items.append(Problem(source, where, f"{q.expected} (refused in case {i}: "
-                                           f"{_value_label(values)})", value, q.suggestions,
-                                           kind=q.kind if q.kind != "unknown_key" else "value"))
-        else:
-            case.aircraft, case.scenario = a, s
-            case.key = _case_key(a, s, names, keep)
-        if not case.key:
-            case.key = hashlib.sha256(json.dumps([values, case.refused], default=str).encode()).hexdigest()[:20]
-        cases.append(case)
+    cases = [_build_case(p, i, values, base_dicts, mode, invalid, names, keep, base_dir, source)
+             for i, values in enumerate(raw_cases)]
     p.raise_if_any()
     return SweepSpec(source=source, fields=fields, cases=cases, metrics=list(names), keep_histories=keep,
                      timeout_s=timeout, invalid_cases=invalid, mode=mode, base_aircraft=aircraft,
