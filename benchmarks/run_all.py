@@ -16,6 +16,7 @@ SCRIPTS = [
     ("Scaling with blades and Gauss points", "bench_scaling.py", ["--plot", "docs/figures/perf_scaling.png"]),
     ("The paper's flight: warm, cold, memory", "bench_flight.py", ["--runs", "3"]),
     ("The flight against the baseline commit, side by side", "bench_baseline.py", ["--runs", "5"]),
+    ("Flight sweeps on 2 Dask workers against the series", "bench_sweep.py", []),
 ]
 
 if __name__ == "__main__":

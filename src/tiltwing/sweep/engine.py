@@ -50,10 +50,24 @@ def warm_up() -> dict:
             sc = load_scenario().model_copy(deep=True)
             sim = Simulation(load_aircraft(), sc)
             sim.warm_up()
+            _warm_xarray()
             _warm["s"] = time.perf_counter() - t0
             _warm["pid"] = os.getpid()
             _warm["count"] = _warm.get("count", 0) + 1
     return dict(warm_up_s=_warm["s"], pid=_warm["pid"], count=_warm["count"])
+
+
+def _warm_xarray(netcdf: bool = False) -> None:
+    """Load what the first results Dataset (and, with ``netcdf``, the first stored file) would import: on its
+    first Variable xarray imports its optional array modules (dask.array, about 1 s of CPU), which would
+    otherwise land in the first case of each worker and in the client while the workers fly."""
+    import xarray as xr
+
+    from .. import results  # noqa: F401  (builds the results Dataset)
+
+    xr.Variable("time", np.zeros(1))
+    if netcdf:
+        import h5netcdf  # noqa: F401
 
 
 class CaseTimeout(Exception):
@@ -257,21 +271,48 @@ def write_histories(spec: SweepSpec, out: Path) -> Path | None:
     return store
 
 
+# Dask settings for a cluster the sweep starts itself. With the defaults, the scheduler and the two nannies in
+# the client's process and each worker wake every 20 ms (event-loop tick), every 100 ms (memory monitor) and
+# every 500 ms (system monitor), and each worker samples its task thread every 10 ms (profiler): measured,
+# 7 % of a core in the client's process and 4-5 % in each worker of an idle 2-worker cluster, CPU taken from
+# the flights on a machine with one core per worker. With these: 1 % and 0.5 %. Queued tasks (the default
+# worker-saturation) are never assigned ahead, so work stealing has nothing to move.
+CLUSTER_CONFIG = {
+    "distributed.admin.tick.interval": "1s",
+    "distributed.admin.tick.cycle": "5s",
+    "distributed.admin.system-monitor.interval": "5s",
+    "distributed.worker.memory.monitor-interval": "1s",
+    "distributed.worker.profile.enabled": False,
+    "distributed.scheduler.work-stealing": False,
+}
+
+
+def local_cluster(workers: int | None = None, **kwargs):
+    """A LocalCluster of ``workers`` processes (default one per core), one thread each, set up for long
+    CPU-bound tasks (CLUSTER_CONFIG, passed on to the worker processes)."""
+    import dask
+    from distributed import LocalCluster
+
+    opts = dict(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True,
+                dashboard_address=":0", silence_logs=logging.ERROR)
+    opts.update(kwargs)
+    with dask.config.set(CLUSTER_CONFIG):
+        return LocalCluster(**opts)
+
+
 class _Started:
     """The Dask client and the cluster a sweep started (closed at the end), or the caller's client."""
 
     def __init__(self, client=None, scheduler: str | None = None, workers: int | None = None, note=None):
         self.own_cluster = self.own_client = None
         if client is None:
-            from distributed import Client, LocalCluster
+            from distributed import Client
 
             if scheduler:
                 client = Client(scheduler, timeout="30s")
                 self.own_client = client
             else:
-                n = workers or os.cpu_count() or 1
-                self.own_cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
-                                                dashboard_address=":0", silence_logs=logging.ERROR)
+                self.own_cluster = local_cluster(workers)
                 client = Client(self.own_cluster)
                 self.own_client = client
         self.client = client
@@ -352,6 +393,7 @@ def _submit(client, spec: SweepSpec, todo: list[Case], out: Path | None, results
         f = client.submit(run_case, c.index, c.aircraft, c.scenario, spec.metrics, spec.keep_histories,
                           spec.timeout_s, key=f"tiltwing-case-{c.index}-{c.key}", pure=False, retries=retries)
         futures[f] = c
+    _warm_xarray(netcdf=out is not None)  # while the workers load their kernels
     n_bad = sum(r["status"] != "ok" for r in results.values())
     for f in as_completed(list(futures)):
         c = futures[f]
