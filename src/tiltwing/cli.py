@@ -108,7 +108,7 @@ class Progress:
 
     def warming(self) -> None:
         """Shown while the kernels compile or load from the cache, so the bar's rate excludes it."""
-        self.stream.write("preparing the compiled kernels (a first run compiles them: about 30 s) ...")
+        self.stream.write("preparing the compiled kernels (a first run compiles them: one to two minutes) ...")
         self.stream.flush()
         self.drawn = True
 
