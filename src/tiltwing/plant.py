@@ -35,7 +35,7 @@ from .aero.fuselage import fuselage_drag
 from .aero.wing import wing_loads
 from .control.collective import advance_ratio, thrust_coefficient
 from .inflow.pitt_peters import inflow_rate
-from .layout import DRIVE_CLAMPED, OUT, PITCH_LINK_OUT
+from .layout import AERO_STATES_PER_POINT as NS, DRIVE_CLAMPED, OUT, PITCH_LINK_OUT
 from .multibody import kernels as mb
 from .structure import flap_stop_moment, gear_forces, lag_damper_moment
 
@@ -96,9 +96,9 @@ def rotor_loads(m, w, y, xadot):
                 w.blades.w[k, c] = d.omega[b, c]
                 for e in range(3):
                     w.blades.R[k, c, e] = d.R[b, c, e]
-        xa = y[a.aero:a.aero + 4 * nb * npts].reshape((nb, npts, 4))
+        xa = y[a.aero:a.aero + NS * nb * npts].reshape((nb, npts, NS))
         blade_element_loads(w.blades, w.v_air, m.rotor.sections, m.rotor.airfoil, m.rotor.section_options,
-                            m.air.rho, m.air.a_sound, xa, xadot.reshape((nb, npts, 4)), w.blade_loads)
+                            m.air.rho, m.air.a_sound, xa, xadot.reshape((nb, npts, NS)), w.blade_loads)
         F = w.blade_loads.F
         for k in range(nb):
             b = a.blade[k]
