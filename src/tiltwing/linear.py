@@ -10,11 +10,18 @@ central differences of f (the compiled ``plant_derivatives``, nothing re-derived
 
 The truncation error is O(h^2) and the round-off O(eps |f| / h): ``step`` = 1e-6 balances them for states of
 order one; ``step_study`` reports the change of A between two steps. Eigenvalues s = sigma + i omega give the
-modal frequency |s| (rad/s) and damping ratio -sigma / |s|. Units: SI (the states' own).
+modal frequency |s| (rad/s) and damping ratio -sigma / |s|.
+
+Multiblade (Coleman) coordinates (Johnson, Helicopter Theory, 12.3): each group of per-blade states x_k
+(k = 0 .. n_b - 1, blade k at psi_k = psi + 2 pi k / n_b) becomes x_k = x_0 + sum_m (x_mc cos m psi_k +
+x_ms sin m psi_k) + x_d (-1)^k, i.e. x_rot = T(psi) x_mbc, and then A_mbc = T^-1 (A T - Omega dT/dpsi). For an
+isotropic rotor in axial flow A_mbc is constant and its eigenvalues are the fixed-frame modes.
+Units: SI (the states' own).
 """
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 
 import numpy as np
@@ -87,3 +94,68 @@ def step_study(sim, y=None, u=None, steps=(1e-5, 1e-6, 1e-7)) -> dict:
     As = [linearize(sim, y, u, s).A for s in steps]
     scale = max(np.abs(As[-1]).max(), 1e-300)
     return {(a, b): float(np.abs(x - z).max() / scale) for (a, x), (b, z) in zip(zip(steps, As), zip(steps[1:], As[1:]))}
+
+
+def multiblade_basis(n_blades: int, psi: float):
+    """(T, dT/dpsi) of the multiblade (Coleman) transform x_k = sum_c T[k, c] x_c for the n_b blades at
+    azimuths psi_k = psi + 2 pi k / n_b: columns collective 1, then cos(m psi_k), sin(m psi_k) for
+    m = 1 .. (n_b - 1) // 2, then the reactionless (-1)^k when n_b is even (Johnson, Helicopter Theory, 12.3)."""
+    n_b = n_blades
+    k = np.arange(n_b)
+    pk = psi + 2.0 * np.pi * k / n_b
+    cols, dcols = [np.ones(n_b)], [np.zeros(n_b)]
+    for m in range(1, (n_b - 1) // 2 + 1):
+        cols += [np.cos(m * pk), np.sin(m * pk)]
+        dcols += [-m * np.sin(m * pk), m * np.cos(m * pk)]
+    if n_b % 2 == 0:
+        cols.append((-1.0) ** k)
+        dcols.append(np.zeros(n_b))
+    return np.column_stack(cols), np.column_stack(dcols)
+
+
+def multiblade_names(n_blades: int) -> list[str]:
+    names = ["0"]
+    for m in range(1, (n_blades - 1) // 2 + 1):
+        names += [f"{m}c", f"{m}s"]
+    return names + (["d"] if n_blades % 2 == 0 else [])
+
+
+def to_multiblade(lin: Linearization, layout, psi: float, omega: float) -> Linearization:
+    """The linearisation in multiblade coordinates at rotor azimuth psi and speed omega (rad, rad/s).
+
+    Every group of per-blade states (one coordinate, or its rate, or one section state, of each blade) is
+    replaced by its multiblade components, x_rot = T(psi) x_mbc; the others are kept. With dT/dt = omega
+    dT/dpsi: A_mbc = T^-1 (A T - dT/dt), B_mbc = T^-1 B. For an isotropic rotor in axial flow A_mbc does not
+    depend on psi, and its eigenvalues are the fixed-frame modes (cyclic ones at nu +- 1 per rev)."""
+    nb = layout.n_blades
+    groups: dict = {}
+    for i, name in enumerate(lin.states):
+        key, blade = _blade_group(name, nb)
+        if key is not None:
+            groups.setdefault(key, {})[blade] = i
+    n = len(lin.states)
+    T, Td = np.eye(n), np.zeros((n, n))
+    Tb, dTb = multiblade_basis(nb, psi)
+    names = list(lin.states)
+    for key, members in groups.items():
+        if len(members) != nb:
+            continue
+        rows = [members[k] for k in range(nb)]
+        T[np.ix_(rows, rows)] = Tb
+        Td[np.ix_(rows, rows)] = omega * dTb
+        for r, c in zip(rows, multiblade_names(nb)):
+            names[r] = f"{key} [{c}]"
+    Ti = np.linalg.inv(T)
+    return Linearization(A=Ti @ (lin.A @ T - Td), B=Ti @ lin.B, states=tuple(names), inputs=lin.inputs,
+                         index=lin.index)
+
+
+def _blade_group(name: str, n_blades: int):
+    """(group key, blade) of a per-blade state name of Layout.state_names(), or (None, None)."""
+    m = re.fullmatch(r"(beta|theta|zeta)_(\d+)(_dot)?", name)
+    if m:
+        return m.group(1) + (m.group(3) or ""), int(m.group(2))
+    m = re.fullmatch(r"aero state (\d+) of blade (\d+) at point (\d+)", name)
+    if m:
+        return f"aero state {m.group(1)} at point {m.group(3)}", int(m.group(2))
+    return None, None

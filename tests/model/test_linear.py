@@ -82,3 +82,27 @@ def test_hover_flap_damping_follows_the_lock_number(aircraft):
     zeta = -cyclic.real / np.abs(cyclic)
     theory = aircraft.lock_number / (16.0 * aircraft.flap_frequency_per_rev)
     assert np.allclose(zeta, theory, rtol=0.1), (zeta, theory)
+
+
+def test_multiblade_fixed_frame_modes_split_by_one_per_rev(aircraft, vacuum):
+    """In multiblade coordinates the isotropic rotor on the whirl tower is time-invariant (A_mbc the same at two
+    azimuths) and the fixed-frame flap modes sit at nu Omega (collective, reactionless) and |nu +- 1| Omega
+    (cyclic), the lag modes likewise (Johnson, Helicopter Theory, 12.3)."""
+    from tiltwing.linear import to_multiblade
+
+    sim, lin = vacuum
+    a1 = to_multiblade(lin, sim.layout, 0.3, OMEGA).A
+    a2 = to_multiblade(lin, sim.layout, 1.1, OMEGA).A
+    assert np.abs(a1 - a2).max() < 1e-6 * np.abs(a1).max()
+    # the structural block: in vacuum nothing drives the (frozen) section states, which the transform turns
+    # into fixed-frame 1/rev spirals
+    mb = to_multiblade(lin, sim.layout, 0.3, OMEGA)
+    k = [i for i, n in enumerate(mb.states) if n.startswith(("beta", "zeta"))]
+    s = np.linalg.eigvals(a1[np.ix_(k, k)])
+    freq = np.sort(np.abs(s.imag[s.imag > 1e-3])) / OMEGA  # per rev, one of each conjugate pair
+    _, f_rot, z_rot = modes(lin)
+    nu_b = f_rot[np.abs(z_rot) < 1e-6][0] / OMEGA
+    lag = f_rot[np.abs(z_rot) > 1e-3]
+    nu_z = lag[0] * np.sqrt(1 - z_rot[np.abs(z_rot) > 1e-3][0] ** 2) / OMEGA  # damped lag frequency
+    expected = np.sort([nu_b, nu_b, abs(nu_b - 1), nu_b + 1, nu_z, nu_z, abs(nu_z - 1), nu_z + 1])
+    np.testing.assert_allclose(freq, expected, rtol=1e-6)
