@@ -67,7 +67,7 @@ def main():
     client.wait_for_workers(args.workers)
     startup = time.perf_counter() - t0
     t0 = time.perf_counter()
-    warm = client.run(warm_up)
+    client.run(warm_up)
     warm_s = time.perf_counter() - t0
 
     import psutil  # a dependency of distributed

@@ -35,7 +35,7 @@ from .aero.fuselage import fuselage_drag
 from .aero.wing import wing_loads
 from .control.collective import advance_ratio, thrust_coefficient
 from .inflow.pitt_peters import inflow_rate
-from .layout import AERO_STATES_PER_POINT as NS, DRIVE_CLAMPED, OUT, PITCH_LINK_OUT
+from .layout import AERO_STATES_PER_POINT as NS, OUT, PITCH_LINK_OUT
 from .multibody import kernels as mb
 from .structure import flap_stop_moment, gear_forces, lag_damper_moment
 
@@ -249,5 +249,4 @@ def plant_derivatives(m, w, y, u):
 
 
 __all__ = ["Air", "Rotor", "Wing", "Fuselage", "Structure", "Gear", "kinematics", "rotor_loads", "wing_stage",
-           "fuselage_stage", "structure_stage", "plant_loads", "plant_accelerations", "plant_derivatives",
-           "DRIVE_CLAMPED"]
+           "fuselage_stage", "structure_stage", "plant_loads", "plant_accelerations", "plant_derivatives"]

@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 from model_runs import OMEGA, hover_run, last_revolutions
-from tiltwing.config import load_aircraft, scenario_from_dict
+from tiltwing.config import scenario_from_dict
 from tiltwing.layout import OUT
 from tiltwing.model import HOLD_OMEGA
 from tiltwing.timeloop import run_records

@@ -12,7 +12,6 @@ import time
 from pathlib import Path
 
 import numpy as np
-import pytest
 
 VENV_BIN = Path(sys.executable).parent
 

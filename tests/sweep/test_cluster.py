@@ -3,10 +3,8 @@ Dask's own command line (``dask scheduler``, ``dask worker``). Both equal serial
 
 from __future__ import annotations
 
-import os
 import signal
 import subprocess
-import sys
 
 import numpy as np
 import pytest

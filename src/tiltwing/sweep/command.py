@@ -34,7 +34,7 @@ def _progress_class():
 
 
 def run_command(args) -> int:
-    from ..cli import EXIT_INPUT, EXIT_INTERNAL, EXIT_NUMERICAL, EXIT_OK, Interrupted, SignalGuard, _debug, \
+    from ..cli import EXIT_INTERNAL, EXIT_NUMERICAL, EXIT_OK, Interrupted, SignalGuard, _debug, \
         _fail_input, _one_line, _write_error_log
     from ..config import ConfigError
     from .spec import load_sweep

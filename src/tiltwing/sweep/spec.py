@@ -37,7 +37,6 @@ import hashlib
 import itertools
 import json
 import math
-import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -178,7 +177,7 @@ def _check_field(p: _Problems, where: str, name: str, known: list[str]) -> bool:
         return True
     root = name.split(".", 1)[0]
     if root not in ROOTS:
-        p.add(where, f"a configuration field named 'aircraft.<table>.<key>' or 'scenario.<table>.<key>'",
+        p.add(where, "a configuration field named 'aircraft.<table>.<key>' or 'scenario.<table>.<key>'",
               kind="unknown_key", suggestions=tuple(difflib.get_close_matches(name, known, n=2)))
     else:
         p.add(where, f"a field of the {root} configuration (docs/configuration.md)", kind="unknown_key",
@@ -236,8 +235,6 @@ def _explicit(p: _Problems, raw: Any, known: list[str]) -> tuple[list[str], list
 
 
 def _random(p: _Problems, raw: Any, known: list[str]) -> tuple[list[str], list[dict], dict]:
-    import numpy as np
-
     if not isinstance(raw, dict):
         p.add("random", "a table with seed, n and fields", raw, kind="type")
         return [], [], {}
@@ -257,7 +254,7 @@ def _random(p: _Problems, raw: Any, known: list[str]) -> tuple[list[str], list[d
         p.add("random.n", f"at most {MAX_CASES}", n)
     flat = _flatten(spec, leaf=lambda v: "distribution" in v) if isinstance(spec, dict) else {}
     if not isinstance(spec, dict) or not flat:
-        p.add("random.fields", "at least one field with its distribution", spec if isinstance(spec, dict) else spec)
+        p.add("random.fields", "at least one field with its distribution", spec)
     dists = {}
     for name, d in flat.items():
         where = f"random.fields.{name}"
