@@ -51,8 +51,48 @@ COORD_ATTRS = {
     "blade": dict(units="1", long_name="blade index (blade k at azimuth psi + 2 pi k / n_blades)"),
     "section": dict(units="m", long_name="radius of the Gauss point"),
 }
-GLOBAL_ATTRS = dict(title="tiltwing simulation results",
-                    conventions="CF-1.8 style units; inertial X forward, Z up; see docs/outputs.md")
+GLOBAL_ATTRS = dict(Conventions="CF-1.10", title="tiltwing simulation results",
+                    institution="tiltwing (open-source tilt-wing rotorcraft simulator)",
+                    source="tiltwing multibody simulation of a tilt-wing rotorcraft",
+                    references="O'Heron et al., AIAA 92-0487; docs/outputs.md", history="written by tiltwing",
+                    comment="inertial X forward, Z up; angles in degree unless the units say rad; "
+                            "variables listed in docs/outputs.md")
+
+#: CF standard names (CF standard name table, v93) where one means exactly what the variable holds: the
+#: fuselage's displacement and velocity from its at-rest position, forward ("surge fore") and up ("heave up").
+STANDARD_NAMES = dict(x="platform_surge_fore", u="platform_surge_rate_fore", speed_kt="platform_surge_rate_fore",
+                      altitude="platform_heave_up", altitude_ft="platform_heave_up", w="platform_heave_rate_up")
+
+
+def variable_attrs(name: str, units: str, long_name: str) -> dict:
+    """CF attributes of data variable ``name``: units (UDUNITS strings), long_name, standard_name where the
+    CF table has one, and the phase as a CF flag variable (flag_values with flag_meanings)."""
+    attrs = dict(units=units, long_name=long_name)
+    if name in STANDARD_NAMES:
+        attrs["standard_name"] = STANDARD_NAMES[name]
+    if name == "phase":
+        attrs.update(flag_values=np.arange(len(PHASES), dtype=np.int8), flag_meanings=" ".join(PHASES))
+    return attrs
+
+
+def char_attrs(attrs: dict) -> dict:
+    """``attrs`` with every text value as fixed-length bytes (UTF-8), which h5netcdf writes as netCDF
+    NC_CHAR attributes instead of variable-length NC_STRING (netCDF-3 era readers need characters; xarray
+    reads both back as str). Other values unchanged."""
+    return {k: np.bytes_(v.encode("utf-8")) if isinstance(v, str) else v for k, v in attrs.items()}
+
+
+def cf_encoded(ds: xr.Dataset) -> xr.Dataset:
+    """``ds`` as a CF file should hold it, for writing (``cf_encoded(ds).to_netcdf(...)``): global and variable
+    text attributes as characters (char_attrs), and no _FillValue on the coordinates (CF 2.5.1 forbids it
+    there). A shallow copy: the data are shared; the file reads back as ``ds``."""
+    out = ds.copy(deep=False)
+    out.attrs = char_attrs(ds.attrs)
+    for name, v in out.variables.items():
+        v.attrs = char_attrs(ds.variables[name].attrs)
+        if name in out.coords:
+            v.encoding["_FillValue"] = None
+    return out
 
 
 def dataset_rows(rec) -> list[tuple]:
@@ -72,23 +112,23 @@ def dataset_rows(rec) -> list[tuple]:
         ("x", T, x, "m", "horizontal position of the fuselage (forward)"),
         ("altitude", T, z - z0, "m", "altitude of the fuselage above its start (at rest on the gear)"),
         ("altitude_ft", T, (z - z0) / FT, "ft", "altitude of the fuselage above its start"),
-        ("u", T, qd[:, a.x], "m/s", "forward velocity"),
-        ("w", T, qd[:, a.z], "m/s", "vertical velocity (up)"),
-        ("speed_kt", T, qd[:, a.x] / KT, "kt", "forward speed"),
-        ("tilt", T, tilt * RAD2DEG, "deg", "wing tilt angle delta (0 = helicopter mode)"),
-        ("tilt_rate", T, qd[:, a.tilt] * RAD2DEG, "deg/s", "wing tilt rate"),
+        ("u", T, qd[:, a.x], "m s-1", "forward velocity"),
+        ("w", T, qd[:, a.z], "m s-1", "vertical velocity (up)"),
+        ("speed_kt", T, qd[:, a.x] / KT, "knot", "forward speed"),
+        ("tilt", T, tilt * RAD2DEG, "degree", "wing tilt angle delta (0 = helicopter mode)"),
+        ("tilt_rate", T, qd[:, a.tilt] * RAD2DEG, "degree s-1", "wing tilt rate"),
         ("azimuth", T, psi, "rad", "rotor azimuth psi of blade 0 (unwrapped)"),
-        ("rotor_speed", T, qd[:, a.azimuth], "rad/s", "rotor speed Omega"),
-        ("collective", T, theta[:, 0] * RAD2DEG, "deg", "collective pitch theta_0 at 0.75 R"),
+        ("rotor_speed", T, qd[:, a.azimuth], "rad s-1", "rotor speed Omega"),
+        ("collective", T, theta[:, 0] * RAD2DEG, "degree", "collective pitch theta_0 at 0.75 R"),
         ("thrust", T, g[:, D["thrust"]], "N", "rotor thrust along the shaft (blade aerodynamic loads)"),
         ("thrust_command", T, g[:, D["thrust_cmd"]], "N", "commanded thrust T* (limited)"),
         ("thrust_command_raw", T, g[:, D["thrust_raw"]], "N", "commanded thrust before limiting"),
         ("CT", T, g[:, D["CT"]], "1", "thrust coefficient C_T = T / (rho A (Omega R)^2)"),
         ("CT_command", T, g[:, D["CT_cmd"]], "1", "commanded thrust coefficient C_T*"),
-        ("induced_velocity", T, g[:, D["v0"]], "m/s", "uniform induced velocity v0 along -n (Pitt-Peters state)"),
+        ("induced_velocity", T, g[:, D["v0"]], "m s-1", "uniform induced velocity v0 along -n (Pitt-Peters state)"),
         ("advance_ratio", T, g[:, D["mu"]], "1", "in-plane advance ratio mu = V_ip / (Omega R)"),
-        ("axial_velocity", T, g[:, D["V_ax"]], "m/s", "hub velocity along the shaft relative to the air"),
-        ("inplane_velocity", T, g[:, D["V_ip"]], "m/s", "hub velocity in the disk plane relative to the air"),
+        ("axial_velocity", T, g[:, D["V_ax"]], "m s-1", "hub velocity along the shaft relative to the air"),
+        ("inplane_velocity", T, g[:, D["V_ip"]], "m s-1", "hub velocity in the disk plane relative to the air"),
         ("rotor_force_x", T, g[:, D["rotor_Fx"]], "N", "rotor aerodynamic force along inertial X"),
         ("rotor_force_z", T, g[:, D["rotor_Fz"]], "N", "rotor aerodynamic force along inertial Z"),
         ("shaft_torque", T, g[:, D["shaft_torque"]], "N m", "rotor shaft torque (multiplier of the azimuth drive)"),
@@ -96,8 +136,8 @@ def dataset_rows(rec) -> list[tuple]:
         ("tilt_torque", T, g[:, D["tilt_torque"]], "N m", "tilt actuator torque (multiplier of the tilt drive)"),
         ("wing_lift", T, g[:, D["wing_lift"]], "N", "wing lift (perpendicular to the flow; sign of its Z part)"),
         ("wing_drag", T, g[:, D["wing_drag"]], "N", "wing drag (along the flow)"),
-        ("wing_alpha", T, g[:, D["wing_alpha"]] * RAD2DEG, "deg", "wing angle of attack at the aerodynamic centre"),
-        ("wing_airspeed", T, g[:, D["wing_V"]], "m/s", "air speed at the wing aerodynamic centre"),
+        ("wing_alpha", T, g[:, D["wing_alpha"]] * RAD2DEG, "degree", "wing angle of attack at the aerodynamic centre"),
+        ("wing_airspeed", T, g[:, D["wing_V"]], "m s-1", "air speed at the wing aerodynamic centre"),
         ("wing_force_x", T, g[:, D["wing_Fx"]], "N", "wing aerodynamic force along X"),
         ("wing_force_z", T, g[:, D["wing_Fz"]], "N", "wing aerodynamic force along Z"),
         ("fuselage_force_x", T, g[:, D["fus_Fx"]], "N", "fuselage drag along X"),
@@ -106,24 +146,23 @@ def dataset_rows(rec) -> list[tuple]:
         ("gear_force_z", T, g[:, D["gear_Fz"]], "N", "landing gear force along Z"),
         ("speed_law_weight", T, g[:, D["speed_weight"]], "1", "weight of the speed law in the thrust command"),
         ("collective_limit", T, g[:, D["coll_limit"]], "1", "collective limit active: +1 upper, -1 lower, 0 none"),
-        ("collective_acceleration", T, g[:, D["theta0_ddot"]] * RAD2DEG, "deg/s^2", "collective acceleration"),
+        ("collective_acceleration", T, g[:, D["theta0_ddot"]] * RAD2DEG, "degree s-2", "collective acceleration"),
         ("altitude_command", T, g[:, D["yc"]], "m", "desired altitude y_c"),
         ("altitude_command_ft", T, g[:, D["yc"]] / FT, "ft", "desired altitude y_c"),
-        ("speed_command", T, rec.y[:, a.control], "m/s", "filtered cruise-speed command U_c"),
+        ("speed_command", T, rec.y[:, a.control], "m s-1", "filtered cruise-speed command U_c"),
         ("tilt_drift", T, tilt - g[:, D["delta_sched"]], "rad", "driving-constraint drift of the wing tilt"),
         ("azimuth_drift", T, psi - g[:, D["psi_sched"]], "rad", "driving-constraint drift of the azimuth"),
-        ("phase", T, g[:, D["phase"]].astype(np.int8), "1", "flight phase: " + ", ".join(
-            f"{i} {n}" for i, n in enumerate(PHASES))),
-        ("flap", dims_b, beta * RAD2DEG, "deg", "flap angle beta (tip toward +n)"),
-        ("lag", dims_b, zeta * RAD2DEG, "deg", "lag angle zeta (back, against the rotation)"),
-        ("pitch", dims_b, theta * RAD2DEG, "deg", "blade pitch theta (leading edge up)"),
+        ("phase", T, g[:, D["phase"]].astype(np.int8), "1", "flight phase (flag_meanings)"),
+        ("flap", dims_b, beta * RAD2DEG, "degree", "flap angle beta (tip toward +n)"),
+        ("lag", dims_b, zeta * RAD2DEG, "degree", "lag angle zeta (back, against the rotation)"),
+        ("pitch", dims_b, theta * RAD2DEG, "degree", "blade pitch theta (leading edge up)"),
         ("pitch_drift", dims_b, (theta - theta[:, :1]) , "rad", "pitch driving-constraint drift from blade 0"),
         ("pitch_link_moment", dims_b, g[:, PITCH_LINK_OUT:PITCH_LINK_OUT + nb], "N m", "pitch-link moment (pitch drive multiplier)"),
-        ("section_alpha", dims_bs, rec.sec[..., 0] * RAD2DEG, "deg", "section angle of attack"),
-        ("section_speed", dims_bs, rec.sec[..., 1], "m/s", "section speed relative to the air"),
+        ("section_alpha", dims_bs, rec.sec[..., 0] * RAD2DEG, "degree", "section angle of attack"),
+        ("section_speed", dims_bs, rec.sec[..., 1], "m s-1", "section speed relative to the air"),
         ("section_CN", dims_bs, rec.sec[..., 2], "1", "section normal-force coefficient"),
         ("section_CC", dims_bs, rec.sec[..., 3], "1", "section chord-force coefficient"),
-        ("section_normal_force", dims_bs, rec.sec[..., 5], "N/m", "section normal force per unit span"),
+        ("section_normal_force", dims_bs, rec.sec[..., 5], "N m-1", "section normal force per unit span"),
     ]
     return rows
 
@@ -133,7 +172,7 @@ def build_dataset(rec, attrs: dict | None = None) -> xr.Dataset:
     coords = dict(time=xr.Variable("time", rec.t, attrs=COORD_ATTRS["time"]),
                   blade=xr.Variable("blade", np.arange(lay.n_blades), attrs=COORD_ATTRS["blade"]),
                   section=xr.Variable("section", lay.section_radii, attrs=COORD_ATTRS["section"]))
-    data_vars = {name: xr.Variable(dims, np.asarray(data), attrs=dict(units=units, long_name=long_name))
+    data_vars = {name: xr.Variable(dims, np.asarray(data), attrs=variable_attrs(name, units, long_name))
                  for name, dims, data, units, long_name in dataset_rows(rec)}
     ds = xr.Dataset({**coords, **data_vars})  # dimension coordinates first, as before
     ds.attrs.update(GLOBAL_ATTRS, complete=1)
