@@ -490,6 +490,9 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("results", help="results.nc written by 'tiltwing fly'")
     p.add_argument("--out", help="folder for the figures (default: beside the results)")
     p.set_defaults(fn=cmd_plot)
+    from .animate import add_parser as add_animate
+
+    add_animate(sub, _positive)
     c = sub.add_parser("config", help="print or write the packaged default aircraft or scenario file")
     c.add_argument("kind", choices=["aircraft", "scenario"])
     c.add_argument("-o", "--output", help="write to this file instead of standard output")
