@@ -320,9 +320,14 @@ def write_csv(ds: xr.Dataset, path: Path) -> None:
 
 
 def output_table_markdown(ds: xr.Dataset) -> str:
-    lines = ["| variable | dims | units | meaning |", "|---|---|---|---|"]
+    lines = ["| variable | dims | units | meaning | CF standard name |", "|---|---|---|---|---|"]
     for name, v in ds.data_vars.items():
-        lines.append(f"| {name} | {', '.join(v.dims)} | {v.attrs.get('units', '')} | {v.attrs.get('long_name', '')} |")
+        meaning = v.attrs.get("long_name", "")
+        if "flag_meanings" in v.attrs:
+            meaning += ": " + ", ".join(f"{int(k)} {m}" for k, m in zip(v.attrs["flag_values"],
+                                                                        str(v.attrs["flag_meanings"]).split()))
+        lines.append(f"| {name} | {', '.join(v.dims)} | {v.attrs.get('units', '')} | {meaning} | "
+                     f"{v.attrs.get('standard_name', '')} |")
     return "\n".join(lines)
 
 
@@ -330,6 +335,7 @@ OUTPUTS_HEADER = """# Outputs
 
 `tiltwing fly` writes `results.nc` (netCDF-4, h5netcdf engine; optionally `results.csv`) into its output
 folder, with the figures beside it. `tiltwing.simulate(...)` returns the same xarray Dataset.
+`tiltwing animate results.nc` draws the flight as a video (docs/mission.md, "Animation").
 
 Dimensions: `time` (s, at the scenario's output step), `blade` (blade k sits at azimuth psi + 2 pi k / n_b),
 `section` (radius of each Gauss point, m). Global attributes: `status`, `complete`, `wall_time_s`, `step_s`,
@@ -338,7 +344,20 @@ Dimensions: `time` (s, at the scenario's output step), `blade` (blade k sits at 
 
 Sign conventions: inertial X forward, Z up; the multipliers (shaft torque, tilt torque, pitch-link moments) are
 the generalized forces the actuators apply on their coordinates, positive pushing the coordinate positive
-(docs/multibody.md). Angles in degrees where the name does not say otherwise; SI elsewhere.
+(docs/multibody.md). Angles in degrees where the units do not say rad; SI elsewhere.
+
+## CF conventions
+
+The file follows the CF conventions 1.10 (`Conventions = "CF-1.10"`, with `title`, `institution`, `source`,
+`history`, `references`, `comment`): units are UDUNITS-2 strings (`degree`, `m s-1`, `degree s-1`, `knot`,
+`ft`, `N m-1`, ...); text attributes are netCDF characters (NC_CHAR), not netCDF-4 strings
+(`results.cf_encoded`); the coordinates carry no `_FillValue`; the phase is a CF flag variable
+(`flag_values` 0..4 with `flag_meanings`); the fuselage's displacement and velocity from its at-rest position
+carry the CF standard names `platform_surge_fore` / `platform_heave_up` and their rates. One deliberate
+departure: `time` is the elapsed simulated time in `s`, without the `since <epoch>` a CF time coordinate
+takes, because the flight has no calendar date and an epoch would make xarray and other readers decode it to
+dates. `tests/outputs/test_cf.py` runs the IOOS compliance checker (`compliance-checker`, suite cf:1.10,
+offline) on a results file and allows only the message about that.
 
 This table is generated: `.venv/bin/python -m tiltwing.results docs/outputs.md`.
 

@@ -40,7 +40,7 @@ def test_netcdf_and_csv_round_trip(tmp_path):
     assert back.thrust.attrs["units"] == "N"
     write_csv(ds, tmp_path / "r.csv")
     header = (tmp_path / "r.csv").read_text().splitlines()[0].split(",")
-    assert "thrust [N]" in header and "flap_0 [deg]" in header
+    assert "thrust [N]" in header and "flap_0 [degree]" in header
     data = np.loadtxt(tmp_path / "r.csv", delimiter=",", skiprows=1)
     assert np.allclose(data[:, header.index("thrust [N]")], ds.thrust.values)
 
