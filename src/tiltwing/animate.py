@@ -14,7 +14,7 @@ An inset shows the disk seen down the shaft (the lag visible there), a side pane
 On screen: time, phase, altitude (ft), speed (kt), thrust (kN), tilt (deg).
 
 Frames are taken every ``speed / fps`` simulated seconds (linear interpolation of the records). The rotor
-turns Omega speed / fps rad per frame (0.3 rev at 40 rad/s and 25 frames/s): it is drawn where it is, so
+turns Omega speed / fps rad per frame (1.6 rad at 40 rad/s and 25 frames/s): it is drawn where it is, so
 it may appear to turn slowly or backwards (a stroboscope), as on any film of a rotor.
 """
 
