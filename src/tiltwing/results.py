@@ -169,9 +169,10 @@ def dataset_rows(rec) -> list[tuple]:
 
 def build_dataset(rec, attrs: dict | None = None) -> xr.Dataset:
     lay = rec.layout
-    coords = dict(time=xr.Variable("time", rec.t, attrs=COORD_ATTRS["time"]),
-                  blade=xr.Variable("blade", np.arange(lay.n_blades), attrs=COORD_ATTRS["blade"]),
-                  section=xr.Variable("section", lay.section_radii, attrs=COORD_ATTRS["section"]))
+    no_fill = {"_FillValue": None}  # CF 2.5.1: coordinates have no missing values (xarray adds NaN to floats)
+    coords = dict(time=xr.Variable("time", rec.t, attrs=COORD_ATTRS["time"], encoding=no_fill),
+                  blade=xr.Variable("blade", np.arange(lay.n_blades), attrs=COORD_ATTRS["blade"], encoding=no_fill),
+                  section=xr.Variable("section", lay.section_radii, attrs=COORD_ATTRS["section"], encoding=no_fill))
     data_vars = {name: xr.Variable(dims, np.asarray(data), attrs=variable_attrs(name, units, long_name))
                  for name, dims, data, units, long_name in dataset_rows(rec)}
     ds = xr.Dataset({**coords, **data_vars})  # dimension coordinates first, as before

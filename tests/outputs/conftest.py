@@ -56,3 +56,13 @@ def synthetic(layout, dt=0.005, t_end=4.0, complete=True, power_peak_W=2.3e6, sc
 @pytest.fixture(scope="session")
 def synthetic_ds(layout):
     return synthetic(layout)
+
+
+@pytest.fixture(scope="session")
+def packaged_flight(tmp_path_factory):
+    """The folder where ``tiltwing fly`` wrote the packaged flight (results.nc; no figures)."""
+    from tiltwing.cli import main
+
+    out = tmp_path_factory.mktemp("packaged_flight")
+    assert main(["fly", "--out", str(out), "--quiet", "--no-plots"]) == 0
+    return out

@@ -13,19 +13,19 @@ from tiltwing.cli import main
 R = 5.0  # m, the packaged rotor radius
 
 
-def test_packaged_flight_animated_to_mp4(tmp_path, capsys):
+def test_packaged_flight_animated_to_mp4(packaged_flight, capsys):
     import imageio_ffmpeg
 
-    assert main(["fly", "--out", str(tmp_path), "--quiet", "--no-plots"]) == 0
-    nc = tmp_path / "results.nc"
+    nc = packaged_flight / "results.nc"
     assert main(["animate", str(nc), "--fps", "1", "--dpi", "20", "--quiet"]) == 0  # default: results.mp4
-    n_frames, _secs = imageio_ffmpeg.count_frames_and_secs(str(tmp_path / "results.mp4"))
+    video = packaged_flight / "results.mp4"
+    n_frames, _secs = imageio_ffmpeg.count_frames_and_secs(str(video))
     assert n_frames == 31  # 0, 1, ..., 30 s at 1 frame per simulated second
-    reader = imageio_ffmpeg.read_frames(str(tmp_path / "results.mp4"))
+    reader = imageio_ffmpeg.read_frames(str(video))
     assert next(reader)["size"] == (160, 90)  # 8 x 4.5 in at 20 dpi
     reader.close()
     assert "31 frames of 160 x 90 pixels" in capsys.readouterr().out
-    assert sorted(p.name for p in tmp_path.iterdir() if ".part" in p.name) == []
+    assert sorted(p.name for p in packaged_flight.iterdir() if ".part" in p.name) == []
 
 
 def _state(delta=0.0, psi=0.0, beta=0.0, zeta=0.0):

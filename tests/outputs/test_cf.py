@@ -18,6 +18,7 @@ ALLOWED = {"Coordinate variable 'time' should have standard_name='time', found: 
 
 @pytest.fixture(scope="module")
 def cf_file(synthetic_ds, tmp_path_factory):
+    """A results dataset written with its text attributes as characters (results.cf_encoded)."""
     path = tmp_path_factory.mktemp("cf") / "results.nc"
     cf_encoded(synthetic_ds).to_netcdf(path, engine="h5netcdf")
     return path
@@ -25,10 +26,11 @@ def cf_file(synthetic_ds, tmp_path_factory):
 
 def cf_problems(path) -> list[str]:
     """Messages of every cf:1.10 check the file fails (errors and warnings), from the IOOS checker."""
+    from compliance_checker.cf.cf_1_10 import CF1_10Check
     from compliance_checker.runner import CheckSuite
 
     suite = CheckSuite()
-    suite.load_all_available_checkers()
+    suite.checkers = {"cf:1.10": CF1_10Check}  # only the CF suite (the others are slow to load, and not ours)
     groups, errors = suite.run_all(suite.load_dataset(str(path)), ["cf:1.10"], skip_checks=[])["cf:1.10"]
     assert not errors, errors  # a check that crashed is not a pass
     failed = []
@@ -39,8 +41,8 @@ def cf_problems(path) -> list[str]:
     return failed
 
 
-def test_cf_checker_finds_nothing_but_the_time_name(cf_file):
-    problems = set(cf_problems(cf_file))
+def test_cf_checker_finds_nothing_but_the_time_name(packaged_flight):
+    problems = set(cf_problems(packaged_flight / "results.nc"))  # the file 'tiltwing fly' wrote
     assert problems <= ALLOWED, sorted(problems - ALLOWED)
 
 
@@ -95,3 +97,11 @@ def test_standard_names_only_from_the_table(synthetic_ds):
     assert set(named) == {"x", "u", "speed_kt", "altitude", "altitude_ft", "w"}
     for name, std in named.items():
         assert table.get(std) is not None, (name, std)
+
+
+def test_the_checker_sees_what_the_issue_reported(tmp_path):
+    """Negative control: a file as tiltwing wrote them before (no Conventions, 'deg') fails the same check."""
+    old = xr.Dataset({"tilt": ("t", np.zeros(3), {"units": "deg", "long_name": "wing tilt"})})
+    old.to_netcdf(tmp_path / "old.nc", engine="h5netcdf")
+    problems = " ".join(cf_problems(tmp_path / "old.nc"))
+    assert "deg" in problems and "Conventions" in problems
