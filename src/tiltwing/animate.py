@@ -279,6 +279,10 @@ def check_results(ds, path) -> str | None:
         return f"{path}: not a tiltwing results file (no variable {', '.join(missing)})"
     if ds.sizes.get("time", 0) < 2:
         return f"{path}: the results file holds {ds.sizes.get('time', 0)} record(s); an animation needs 2"
+    for name in NEEDED:
+        want = ("time", "blade") if name in ("flap", "lag") else ("time",)
+        if ds[name].dims != want:
+            return f"{path}: variable {name} has dimensions {ds[name].dims}, expected {want}"
     return None
 
 
@@ -286,7 +290,7 @@ def cmd_animate(args) -> int:
     """``tiltwing animate``: exit 0 with the animation written, 2 for bad input (message naming it)."""
     import xarray as xr
 
-    from .cli import EXIT_INPUT, EXIT_OK, Progress, _fail_input, _one_line
+    from .cli import EXIT_INPUT, EXIT_INTERNAL, EXIT_OK, Progress, _debug, _fail_input, _one_line
 
     p = Path(args.results)
     out = Path(args.out) if args.out else p.with_suffix(".mp4")
@@ -312,6 +316,12 @@ def cmd_animate(args) -> int:
     except (OSError, RuntimeError) as e:  # a full disk, a read-only folder, ffmpeg refusing the size
         sys.stderr.write(f"\ntiltwing: error: cannot write {out}: {_one_line(e)}\n")
         return EXIT_INPUT
+    except Exception as e:  # values the drawing cannot use: a bug or a damaged file, said in one line
+        if _debug():
+            raise
+        sys.stderr.write(f"\ntiltwing: internal error while drawing {out}: {_one_line(e)} "
+                         f"(TILTWING_DEBUG=1 shows the traceback)\n")
+        return EXIT_INTERNAL
     finally:
         if bar is not None:
             bar.close()

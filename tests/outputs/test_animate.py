@@ -80,6 +80,9 @@ def small_results(layout, tmp_path_factory):
     synthetic(layout, dt=0.05).to_netcdf(d / "results.nc", engine="h5netcdf")
     xr.Dataset({"foo": ("t", np.arange(3.0))}).to_netcdf(d / "foreign.nc", engine="h5netcdf")
     synthetic(layout, dt=0.05).isel(time=slice(0, 1)).to_netcdf(d / "one.nc", engine="h5netcdf")
+    flat = synthetic(layout, dt=0.05)
+    flat = flat.drop_vars("flap").assign(flap=("time", flat.flap.values[:, 0]))
+    flat.to_netcdf(d / "flat.nc", engine="h5netcdf")
     return d
 
 
@@ -88,6 +91,7 @@ def small_results(layout, tmp_path_factory):
     (["{d}/missing.nc"], "{d}/missing.nc: no such results file"),
     (["{d}/foreign.nc"], "not a tiltwing results file (no variable x, altitude"),
     (["{d}/one.nc"], "holds 1 record(s); an animation needs 2"),
+    (["{d}/flat.nc"], "variable flap has dimensions ('time',), expected ('time', 'blade')"),
     (["{d}/results.nc", "--out", "{d}/nowhere/a.gif"], "the folder {d}/nowhere does not exist"),
 ])
 def test_bad_input_refused_with_exit_2(small_results, capsys, args, says):
