@@ -351,8 +351,8 @@ the generalized forces the actuators apply on their coordinates, positive pushin
 
 The file follows the CF conventions 1.10 (`Conventions = "CF-1.10"`, with `title`, `institution`, `source`,
 `history`, `references`, `comment`): units are UDUNITS-2 strings (`degree`, `m s-1`, `degree s-1`, `knot`,
-`ft`, `N m-1`, ...); text attributes are netCDF characters (NC_CHAR), not netCDF-4 strings
-(`results.cf_encoded`); the coordinates carry no `_FillValue`; the phase is a CF flag variable
+`ft`, `N m-1`, ...); text attributes are written as netCDF characters (NC_CHAR), not netCDF-4 strings
+(`results.cf_encoded`, `results.char_attrs`); the coordinates carry no `_FillValue`; the phase is a CF flag variable
 (`flag_values` 0..4 with `flag_meanings`); the fuselage's displacement and velocity from its at-rest position
 carry the CF standard names `platform_surge_fore` / `platform_heave_up` and their rates. One deliberate
 departure: `time` is the elapsed simulated time in `s`, without the `since <epoch>` a CF time coordinate
