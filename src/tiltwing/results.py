@@ -76,10 +76,16 @@ def variable_attrs(name: str, units: str, long_name: str) -> dict:
 
 
 def char_attrs(attrs: dict) -> dict:
-    """``attrs`` with every text value as fixed-length bytes (UTF-8), which h5netcdf writes as netCDF
-    NC_CHAR attributes instead of variable-length NC_STRING (netCDF-3 era readers need characters; xarray
-    reads both back as str). Other values unchanged."""
-    return {k: np.bytes_(v.encode("utf-8")) if isinstance(v, str) else v for k, v in attrs.items()}
+    """``attrs`` with every text value as a fixed-length UTF-8 string, which h5netcdf writes as a netCDF
+    NC_CHAR attribute instead of a variable-length NC_STRING (readers of the classic model need characters;
+    xarray and netCDF-C read both back as the same text, non-ASCII included). Other values unchanged."""
+    import h5py
+
+    def char(text: str):
+        b = text.encode("utf-8")
+        return np.array(b, dtype=h5py.string_dtype("utf-8", max(len(b), 1)))
+
+    return {k: char(v) if isinstance(v, str) else v for k, v in attrs.items()}
 
 
 def cf_encoded(ds: xr.Dataset) -> xr.Dataset:

@@ -20,7 +20,9 @@ ALLOWED = {"Coordinate variable 'time' should have standard_name='time', found: 
 def cf_file(synthetic_ds, tmp_path_factory):
     """A results dataset written with its text attributes as characters (results.cf_encoded)."""
     path = tmp_path_factory.mktemp("cf") / "results.nc"
-    cf_encoded(synthetic_ds).to_netcdf(path, engine="h5netcdf")
+    ds = synthetic_ds.copy()
+    ds.attrs.update(reason="stopped: Ω above 45 rad/s ± 1 %", empty="")  # non-ASCII and empty text too
+    cf_encoded(ds).to_netcdf(path, engine="h5netcdf")
     return path
 
 
@@ -75,7 +77,12 @@ def test_text_attributes_are_characters_and_read_back_as_text(cf_file, synthetic
         assert text > 100
     back = xr.load_dataset(cf_file, engine="h5netcdf")
     assert back.attrs["Conventions"] == "CF-1.10"
-    assert back.attrs["aircraft_toml"] == synthetic_ds.attrs["aircraft_toml"]  # multi-line UTF-8 intact
+    assert back.attrs["aircraft_toml"] == synthetic_ds.attrs["aircraft_toml"]  # multi-line text intact
+    assert back.attrs["reason"] == "stopped: Ω above 45 rad/s ± 1 %" and back.attrs["empty"] == ""
+    import netCDF4  # netCDF-C's reading, the one ncdump and most tools share
+
+    with netCDF4.Dataset(cf_file) as nc:
+        assert nc.getncattr("reason") == back.attrs["reason"] and nc["flap"].getncattr("units") == "degree"
     assert back.flap.attrs["units"] == "degree" and back.u.attrs["units"] == "m s-1"
     assert np.array_equal(back.flap.values, synthetic_ds.flap.values)
 
