@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from conftest import synthetic
+from _synthetic import synthetic
 from tiltwing import animate
 from tiltwing.cli import main
 

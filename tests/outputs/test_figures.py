@@ -7,7 +7,7 @@ import matplotlib
 import numpy as np
 import pytest
 
-from conftest import OMEGA, PHASE_STARTS, synthetic
+from _synthetic import OMEGA, PHASE_STARTS, synthetic
 from tiltwing import plots
 from tiltwing.config import scenario_from_dict
 from tiltwing.plot_marks import MIN_SAMPLES_PER_REV, WING_ALPHA_MIN_AIRSPEED
