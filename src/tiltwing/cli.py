@@ -1,11 +1,13 @@
 """Command line: ``tiltwing fly``, ``tiltwing plot``, ``tiltwing config``, ``tiltwing sweep``.
 
-Exit codes (docs/reliability.md):
-  0   success
+Exit codes (EXIT_CODES below; docs/reliability.md):
+  0   success: the run reached its end time and flew its manoeuvre
   1   internal error (a bug): short message; the traceback is in tiltwing-error.log in the output folder
   2   bad input: the message names the file, the field, the value and the limit; no traceback
   3   numerical failure: the diagnostic names the time, the phase and the quantity; results up to there kept
-  130 interrupted (Ctrl-C, SIGINT); 143 terminated (SIGTERM): results up to the last chunk kept
+  4   manoeuvre missed: the run completed but missed a mission criterion (what, by how much); results complete
+  5   cannot write the results (disk full, quota, file-size limit, I/O error); the chunks written are kept
+  129 SIGHUP, 130 SIGINT (Ctrl-C), 131 SIGQUIT, 143 SIGTERM: results up to the last chunk kept
 
 Set TILTWING_DEBUG=1 to get the Python traceback of an unexpected error instead of the one-line message.
 """
@@ -13,7 +15,6 @@ Set TILTWING_DEBUG=1 to get the Python traceback of an unexpected error instead 
 from __future__ import annotations
 
 import argparse
-import contextlib
 import os
 import signal
 import sys
@@ -21,77 +22,30 @@ import time
 import traceback
 from pathlib import Path
 
-EXIT_OK, EXIT_INTERNAL, EXIT_INPUT, EXIT_NUMERICAL, EXIT_INTERRUPT = 0, 1, 2, 3, 130
+from .signals import Interrupted, SignalGuard  # noqa: F401 (re-exported: tests and the sweep use cli's names)
+
+EXIT_OK, EXIT_INTERNAL, EXIT_INPUT, EXIT_NUMERICAL, EXIT_MISSED, EXIT_WRITE = 0, 1, 2, 3, 4, 5
+EXIT_INTERRUPT = 128 + signal.SIGINT  # 130
 EXIT_TERMINATED = 128 + signal.SIGTERM  # 143
+
+#: every code the program returns, with its meaning (the --help epilog and docs/reliability.md's table)
+EXIT_CODES = {
+    EXIT_OK: "success (the run reached its end time and flew its manoeuvre)",
+    EXIT_INTERNAL: "internal error, a bug (the traceback is in OUT/tiltwing-error.log)",
+    EXIT_INPUT: "bad input or command line (the message names the file, field, value and limit)",
+    EXIT_NUMERICAL: "numerical failure (time, phase, quantity named; results up to it kept)",
+    EXIT_MISSED: "manoeuvre missed: the run completed but missed a mission criterion (results complete)",
+    EXIT_WRITE: "cannot write the results: disk full, quota, file-size limit, I/O error (written chunks kept)",
+    128 + signal.SIGHUP: "stopped by SIGHUP (terminal closed); results up to the last chunk kept",
+    EXIT_INTERRUPT: "interrupted by SIGINT (Ctrl-C); results up to the last chunk kept",
+    128 + signal.SIGQUIT: "stopped by SIGQUIT (Ctrl-\\); results up to the last chunk kept",
+    EXIT_TERMINATED: "terminated by SIGTERM; results up to the last chunk kept",
+}
 ERROR_LOG = "tiltwing-error.log"
 
 
 def _debug() -> bool:
     return os.environ.get("TILTWING_DEBUG", "") not in ("", "0")
-
-
-class Interrupted(KeyboardInterrupt):
-    """A run stopped by SIGINT (Ctrl-C) or SIGTERM; raised by SignalGuard's handler."""
-
-    def __init__(self, signum: int):
-        super().__init__(signal.Signals(signum).name)
-        self.signum = signum
-
-    @property
-    def reason(self) -> str:
-        if self.signum == signal.SIGINT:
-            return "interrupted (SIGINT)"
-        if self.signum == signal.SIGTERM:
-            return "terminated (SIGTERM)"
-        return f"stopped ({signal.Signals(self.signum).name})"
-
-    @property
-    def exit_code(self) -> int:
-        return 128 + int(self.signum)
-
-
-class SignalGuard:
-    """SIGINT and SIGTERM raise Interrupted in the main loop, except inside ``critical()`` sections (one chunk:
-    advance, checks, writing the results file), where the signal is held and raised when the section ends, so
-    the file is never left half-written. A context manager; restores the previous handlers on exit."""
-
-    SIGNALS = (signal.SIGINT, signal.SIGTERM)
-
-    def __init__(self):
-        self._depth = 0
-        self.pending: int | None = None
-        self._old: dict = {}
-
-    def _handler(self, signum, frame):
-        if self._depth > 0:
-            if self.pending is None:
-                self.pending = signum
-            return
-        raise Interrupted(signum)
-
-    def __enter__(self) -> SignalGuard:
-        try:
-            for s in self.SIGNALS:
-                self._old[s] = signal.signal(s, self._handler)
-        except ValueError:  # not the main thread: leave the handlers alone
-            self._old = {}
-        return self
-
-    def __exit__(self, *exc) -> None:
-        for s, h in self._old.items():
-            signal.signal(s, h)
-        self._old = {}
-
-    @contextlib.contextmanager
-    def critical(self, raise_pending: bool = True):
-        self._depth += 1
-        try:
-            yield
-        finally:
-            self._depth -= 1
-        if raise_pending and self._depth == 0 and self.pending is not None:
-            s, self.pending = self.pending, None
-            raise Interrupted(s)
 
 
 class InputError(Exception):
@@ -108,7 +62,13 @@ class Progress:
 
     def warming(self) -> None:
         """Shown while the kernels compile or load from the cache, so the bar's rate excludes it."""
-        self.stream.write("preparing the compiled kernels (a first run compiles them: one to two minutes) ...")
+        from . import _cache
+
+        if _cache.kernels_cached():
+            self.stream.write("loading the compiled kernels from the cache ...")
+        else:
+            where = f"; later runs load them from {_cache.CACHE_DIR}" if _cache.CACHE_DIR else ""
+            self.stream.write(f"compiling the kernels (the first run of this version: one to two minutes{where}) ...")
         self.stream.flush()
         self.drawn = True
 
@@ -197,6 +157,13 @@ def load_inputs(aircraft_path, scenario_path):
             preflight(aircraft, scenario, scenario_source=s_src)
         except ConfigError as e:
             raise InputError(str(e)) from None
+        stage = "checking that the flight can be flown"
+        from .mission import feasibility
+
+        try:
+            feasibility(aircraft, scenario, aircraft_source=a_src, scenario_source=s_src)
+        except ConfigError as e:
+            raise InputError(str(e)) from None
         stage = "reading the airfoil tables"
         from .model import load_airfoil
 
@@ -244,18 +211,16 @@ def _fly(args, guard: SignalGuard) -> int:
         aircraft, scenario = load_inputs(args.aircraft, args.scenario)
     except InputError as e:
         return _fail_input(str(e))
-    out = Path(args.out)
-    nc = out / "results.nc"
-    if nc.exists() and not args.overwrite:
-        return _fail_input(f"{nc} exists; pass --overwrite to replace it, or choose another --out")
-    try:
-        out.mkdir(parents=True, exist_ok=True)
-    except OSError as e:
-        return _fail_input(f"--out {out}: cannot create the output folder: {e.strerror or e}")
+    from .outpaths import OutputError, prepare_results
 
+    out = Path(args.out)
+    try:
+        nc = prepare_results(out, "results.nc", overwrite=args.overwrite, option="--out")
+    except OutputError as e:
+        return _fail(str(e), e.code)
     from .config import ConfigError
     from .health import Monitor
-    from .results import ResultsWriter
+    from .results import ResultsWriteError, ResultsWriter
     from .timeloop import Simulation, run, run_attributes
 
     progress = None if args.quiet else Progress(scenario.solver.end_time_s)
@@ -272,30 +237,31 @@ def _fly(args, guard: SignalGuard) -> int:
         attrs = run_attributes(aircraft, scenario, sim.records())
         attrs.update(status="running", chunk_s=args.chunk_s)
         with guard.critical():
-            try:
-                writer = ResultsWriter(nc, sim.layout, attrs=attrs, overwrite=args.overwrite)
-            except FileExistsError:
-                return _fail_input(f"{nc} exists; pass --overwrite to replace it, or choose another --out")
-            except OSError as e:
-                return _fail_input(f"{nc}: cannot create the results file: {_one_line(e)}")
+            writer, code = _open_writer(ResultsWriter, nc, sim, attrs, args.overwrite)
+            if writer is None:
+                return code
         failure = run(sim, chunk_s=args.chunk_s, progress=progress, monitor=monitor, sink=writer, guard=guard)
     except Interrupted as e:
-        if progress is not None:
-            progress.close()
+        _close(progress)
         _finalize(writer, sim, monitor, guard, complete=False, reason=e.reason)
         where = f"; results up to t = {_last_t(sim, writer):.2f} s are in {nc} (complete=0)" if writer else ""
         sys.stderr.write(f"tiltwing: {e.reason}{where}\n")
         return e.exit_code
+    except ResultsWriteError as e:
+        _close(progress)
+        _finalize(writer, sim, monitor, guard, complete=False, reason=f"cannot write the results: {writer.failed}")
+        sys.stderr.write(f"tiltwing: error: cannot write the results: {e}\ntiltwing: the results up to "
+                         f"t = {_last_t(sim, writer):.2f} s are kept in {nc} (complete=0)"
+                         + (f"; {writer.rewrite_note}" if writer.rewrite_note else "") + "\n")
+        return EXIT_WRITE
     except ConfigError as e:
-        if progress is not None:
-            progress.close()
+        _close(progress)
         _finalize(writer, sim, monitor, guard, complete=False, reason="bad input")
         return _fail_input(str(e))
     except Exception as e:
         if _debug():
             raise
-        if progress is not None:
-            progress.close()
+        _close(progress)
         log = _write_error_log(out, e, argv)
         try:
             _finalize(writer, sim, monitor, guard, complete=False, reason=f"crashed: {_one_line(e)}")
@@ -306,9 +272,38 @@ def _fly(args, guard: SignalGuard) -> int:
                          + (f"; results up to t = {_last_t(sim, writer):.2f} s are in {nc}" if writer else "")
                          + "\n")
         return EXIT_INTERNAL
+    _close(progress)
+    return _conclude(args, scenario, out, nc, sim, writer, monitor, guard, failure, argv)
+
+
+def _close(progress) -> None:
     if progress is not None:
         progress.close()
-    return _conclude(args, scenario, out, nc, sim, writer, monitor, guard, failure, argv)
+
+
+def _fail(msg: str, code: int) -> int:
+    sys.stderr.write(f"tiltwing: error: {msg}\n")
+    return code
+
+
+def _open_writer(cls, nc: Path, sim, attrs: dict, overwrite: bool):
+    """(ResultsWriter, None), or (None, exit code) after the message: no room (5), cannot create (2 or 5)."""
+    from .atomic_files import space_problem, write_error
+    from .results import estimated_bytes
+
+    need = estimated_bytes(sim.layout, len(sim.rec_t))
+    why = space_problem(nc.parent, need)
+    if why:
+        return None, _fail(f"{nc}: no room for the results: {why}; free some space, raise the limit, or "
+                           "choose another --out (nothing was flown)", EXIT_WRITE)
+    try:
+        return cls(nc, sim.layout, attrs=attrs, overwrite=overwrite), None
+    except FileExistsError as e:
+        msg = str(e) if "symbolic link" in str(e) else f"{nc} exists; pass --overwrite to replace it, or choose another --out"
+        return None, _fail_input(msg)
+    except OSError as e:
+        code = EXIT_WRITE if write_error(e) else EXIT_INPUT
+        return None, _fail(f"{nc}: cannot create the results file: {_one_line(e)}", code)
 
 
 def _conclude(args, scenario, out: Path, nc: Path, sim, writer, monitor, guard, failure, argv) -> int:
@@ -322,11 +317,18 @@ def _conclude(args, scenario, out: Path, nc: Path, sim, writer, monitor, guard, 
         _warning_totals(monitor, nc)
         return EXIT_NUMERICAL
     _finalize(writer, sim, monitor, guard, complete=True, reason="completed")
+    if writer.rewrite_note:
+        sys.stderr.write(f"tiltwing: note: {nc} is complete but was {writer.rewrite_note}; it opens more slowly\n")
     try:
         return _after_run(args, scenario, out, nc, sim, monitor)
     except Exception as e:  # the results are complete; a bug in the CSV writer or the figures
         if _debug():
             raise
+        from .atomic_files import write_error
+
+        if write_error(e):
+            return _fail(f"cannot write the CSV file or the figures: {_one_line(e)}; the results in {nc} are "
+                         "complete", EXIT_WRITE)
         log = _write_error_log(out, e, argv)
         sys.stderr.write(f"tiltwing: internal error after the run: {_one_line(e)}\n"
                          f"tiltwing: this is a bug; the traceback is in {log or '(could not write the log)'}; "
@@ -369,30 +371,53 @@ def _after_run(args, scenario, out: Path, nc: Path, sim, monitor) -> int:
     from .results import write_csv
 
     ds = xr.load_dataset(nc, engine="h5netcdf")
+    files = [nc]
     if args.csv or scenario.output.csv:
         write_csv(ds, out / "results.csv")
+        files.append(out / "results.csv")
     if not args.no_plots:
-        write_figures(ds, out)
+        files += list(write_figures(ds, out))
     summary(ds, sim.wall, sys.stdout)
-    _criteria(ds, scenario, sys.stdout)
+    missed = _criteria(ds, scenario, sys.stdout)
     _warning_totals(monitor, nc)
+    sys.stdout.write(_files_line(out, files))
+    if missed:
+        sys.stderr.write(f"tiltwing: the manoeuvre was not flown: {len(missed)} mission criteria missed (listed "
+                         f"above; tolerances in docs/mission.md); exit code {EXIT_MISSED}\n")
+        return EXIT_MISSED
     return EXIT_OK
 
 
-def _criteria(ds, scenario, stream) -> None:
-    """The Table 1 criteria of a free flight flown by the controller: met, or which were not and by how much."""
-    if scenario.rig.mode != "free" or scenario.rig.collective != "controller" or not scenario.rig.controller_enabled:
-        return
+def _files_line(out: Path, files) -> str:
+    names = [str(Path(f).relative_to(out)) if Path(f).is_relative_to(out) else str(f) for f in files]
+    return f"files written to {out}/: {', '.join(names)}\n"
+
+
+def _criteria(ds, scenario, stream) -> list:
+    """The Table 1 criteria of a free flight flown by the controller: met, or which were not and by how much.
+    Returns those missed."""
+    from .api import judge
     from .mission import criteria
 
+    missed = judge(ds, scenario)
+    if scenario.rig.mode != "free" or scenario.rig.collective != "controller" or not scenario.rig.controller_enabled:
+        return missed
     results = criteria(ds, scenario)
-    missed = [c for c in results if not c.ok]
-    if not missed:
+    if not results:
+        stream.write("mission criteria: none judged (the run ends before the climb; tiltwing.mission)\n")
+    elif not missed:
         stream.write(f"mission criteria: all {len(results)} met (tiltwing.mission)\n")
-        return
-    stream.write(f"mission criteria: {len(missed)} of {len(results)} NOT MET:\n")
-    for c in missed:
-        stream.write(f"  {c.line()}\n")
+    else:
+        stream.write(f"mission criteria: {len(missed)} of {len(results)} NOT MET:\n")
+        for c in missed:
+            stream.write(f"  {c.line()}\n")
+    return missed
+
+
+def _fmt(x: float, spec: str) -> str:
+    """Format without a negative zero (-0.0 kt reads as a sign of something)."""
+    text = format(x, spec)
+    return text.replace("-", " ", 1) if text.strip().startswith("-") and float(text) == 0 else text
 
 
 def summary(ds, wall: float, stream) -> None:
@@ -404,37 +429,64 @@ def summary(ds, wall: float, stream) -> None:
         return float(np.interp(when, t, ds[name].values))
 
     sim_t = float(t[-1])
+    rate = f" ({sim_t / wall:.1f} x real time)" if wall > 0 else ""
     lines = [
-        f"simulated {sim_t:.2f} s in {wall:.2f} s of wall time ({sim_t / wall:.1f} x real time)",
-        f"altitude at 12 s: {at('altitude_ft', 12.0):8.1f} ft" if sim_t >= 12.0 else None,
-        f"peak thrust:      {float(ds.thrust.max()) / 1e3:8.2f} kN at {float(t[int(np.argmax(ds.thrust.values))]):.2f} s",
-        f"speed at the end: {float(ds.speed_kt.values[-1]):8.1f} kt",
-        f"altitude at end:  {float(ds.altitude_ft.values[-1]):8.1f} ft",
-        f"wing tilt at end: {float(ds.tilt.values[-1]):8.1f} deg",
+        f"simulated {sim_t:.2f} s in {wall:.2f} s of wall time{rate}",
+        f"altitude at 12 s: {_fmt(at('altitude_ft', 12.0), '8.1f')} ft" if sim_t >= 12.0 else None,
+        f"peak thrust:      {_fmt(float(ds.thrust.max()) / 1e3, '8.2f')} kN at {float(t[int(np.argmax(ds.thrust.values))]):.2f} s",
+        f"speed at the end: {_fmt(float(ds.speed_kt.values[-1]), '8.1f')} kt",
+        f"altitude at end:  {_fmt(float(ds.altitude_ft.values[-1]), '8.1f')} ft",
+        f"wing tilt at end: {_fmt(float(ds.tilt.values[-1]), '8.1f')} deg",
     ]
     stream.write("\n".join(x for x in lines if x) + "\n")
+
+
+#: what makes a netCDF file a tiltwing results file (results.dataset_rows names)
+RESULTS_VARIABLES = ("altitude_ft", "speed_kt", "tilt", "thrust", "flap")
+
+
+def _results_problem(ds) -> str | None:
+    missing = [v for v in RESULTS_VARIABLES if v not in ds.variables]
+    if "time" not in ds.dims or missing:
+        return (f"not a tiltwing results file (written by 'tiltwing fly'): missing "
+                f"{', '.join(missing) if missing else 'the time dimension'}")
+    if ds.sizes.get("time", 0) == 0:
+        return f"the results file holds no records (reason: {ds.attrs.get('reason', '?')})"
+    return None
 
 
 def cmd_plot(args) -> int:
     import xarray as xr
 
+    from .outpaths import OutputError, ensure_folder
     from .plots import write_figures
 
     p = Path(args.results)
     if not p.exists():
-        return _fail_input(f"{p}: no such results file")
+        return _fail_input(f"{_printable(str(p))}: no such results file")
+    if p.is_dir():
+        return _fail_input(f"{_printable(str(p))}: is a folder; give the results file, e.g. {p / 'results.nc'}")
     try:
         ds = xr.load_dataset(p, engine="h5netcdf")
     except Exception as e:
         if _debug():
             raise
-        return _fail_input(f"{p}: cannot read the results file: {_one_line(e)}")
-    if ds.sizes.get("time", 0) == 0:
-        return _fail_input(f"{p}: the results file holds no records (reason: {ds.attrs.get('reason', '?')})")
+        return _fail_input(f"{p}: cannot read the results file (not netCDF-4, or damaged): {_one_line(e)}")
+    problem = _results_problem(ds)
+    if problem:
+        return _fail_input(f"{p}: {problem}")
     if not int(ds.attrs.get("complete", 1)):
         sys.stderr.write(f"tiltwing: note: {p} is a partial run ({ds.attrs.get('reason', '?')}), "
                          f"up to t = {float(ds.time[-1]):.2f} s\n")
-    made = write_figures(ds, Path(args.out) if args.out else p.parent)
+    try:
+        out = ensure_folder(Path(args.out) if args.out else p.parent, "--out" if args.out else "the results folder")
+        made = write_figures(ds, out)
+    except OutputError as e:
+        return _fail(str(e), e.code)
+    except OSError as e:
+        from .atomic_files import write_error
+
+        return _fail(f"cannot write the figures: {_one_line(e)}", EXIT_WRITE if write_error(e) else EXIT_INPUT)
     for m in made:
         print(m)
     return EXIT_OK
@@ -442,15 +494,17 @@ def cmd_plot(args) -> int:
 
 def cmd_config(args) -> int:
     from .config import default_aircraft_toml, default_scenario_toml
+    from .outpaths import OutputError, prepare_file, write_text
 
     text = default_aircraft_toml() if args.kind == "aircraft" else default_scenario_toml()
-    if args.output:
-        p = Path(args.output)
-        if p.exists() and not args.overwrite:
-            return _fail_input(f"{p} exists; pass --overwrite to replace it")
-        p.write_text(text)
-    else:
+    if not args.output:
         sys.stdout.write(text)
+        return EXIT_OK
+    try:
+        write_text(prepare_file(Path(args.output), args.overwrite, "-o"), text, "-o")
+    except OutputError as e:
+        return _fail(str(e), e.code)
+    sys.stderr.write(f"tiltwing: wrote the packaged {args.kind} file to {args.output}\n")
     return EXIT_OK
 
 
@@ -471,10 +525,29 @@ def _positive(text: str) -> float:
     return v
 
 
+EXAMPLES = """examples:
+  tiltwing fly                                  the paper's flight (30 s) into ./out
+  tiltwing config scenario -o my_flight.toml    copy the packaged scenario, then edit it
+  tiltwing fly --scenario my_flight.toml --out run1 --csv
+  tiltwing plot run1/results.nc                 redraw the figures (also of a partial or a live run)
+  python -c "import tiltwing; print(tiltwing.simulate(None, {'solver': {'end_time_s': 3.0}}))"
+"""
+
+
+def _epilog() -> str:
+    codes = "\n".join(f"  {code:<4d}{text}" for code, text in EXIT_CODES.items())
+    return f"{EXAMPLES}\nexit codes (docs/reliability.md):\n{codes}\n"
+
+
 def parser() -> argparse.ArgumentParser:
-    ap = argparse.ArgumentParser(prog="tiltwing", description="Tilt-wing rotorcraft dynamics (AIAA 92-0487).")
+    from . import __version__
+
+    ap = argparse.ArgumentParser(prog="tiltwing", description="Tilt-wing rotorcraft dynamics (AIAA 92-0487).",
+                                 epilog=_epilog(), formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--version", action="version", version=f"tiltwing {__version__}")
     sub = ap.add_subparsers(dest="command", required=True)
-    f = sub.add_parser("fly", help="fly a scenario (default: the paper's flight on the reference aircraft)")
+    f = sub.add_parser("fly", help="fly a scenario (default: the paper's flight on the reference aircraft)",
+                       epilog=_epilog(), formatter_class=argparse.RawDescriptionHelpFormatter)
     f.add_argument("--aircraft", help="aircraft TOML file (default: the packaged reference aircraft)")
     f.add_argument("--scenario", help="scenario TOML file (default: the paper's Table 1)")
     f.add_argument("--out", default="out", help="output folder (default: out)")

@@ -7,12 +7,14 @@ docs/outputs.md lists every variable; ``output_table_markdown`` generates that l
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 import xarray as xr
 
+from .atomic_files import remove_stale_temporaries, rewrite_atomically
 from .config import FT, KT
 from .flight_control import PHASES
 from .layout import OUT, PITCH_LINK_OUT
@@ -143,7 +145,11 @@ def build_dataset(rec, attrs: dict | None = None) -> xr.Dataset:
 
 
 def write_netcdf(ds: xr.Dataset, path: Path) -> None:
-    ds.to_netcdf(path, engine="h5netcdf")
+    """Write ``ds`` to ``path`` atomically (rewrite_atomically): an existing file is replaced whole or not at all;
+    raises OSError when it could not be written (the old file, if any, is left as it was)."""
+    note = rewrite_atomically(ds, Path(path))
+    if note:
+        raise OSError(note)
 
 
 #: ``reason`` of a results file while its run is going (and after a hard kill that left no time to say more)
@@ -168,7 +174,14 @@ class ResultsWriter:
         import h5py
 
         self.path = Path(path)
-        self._h5 = h5py.File(self.path, "w" if overwrite else "x", track_order=True)
+        if self.path.is_symlink():  # h5py would write through the link, outside the output folder
+            raise FileExistsError(f"{self.path} is a symbolic link (to {os.readlink(self.path)}); tiltwing does "
+                                  "not write through links: remove it or choose another --out")
+        remove_stale_temporaries(self.path)
+        # locking=False: a reader (tiltwing plot, xarray) can open the live file between chunks; one writer
+        # only, which the exclusive create ("x") and the link check above ensure
+        self._h5 = h5py.File(self.path, "w" if overwrite else "x", track_order=True, locking=False)
+        self.rewrite_note = ""
         try:
             self._nc = h5netcdf.File(self._h5, "w")
             ds = build_dataset(Records.empty(layout))
@@ -190,6 +203,7 @@ class ResultsWriter:
             self.attrs.update(complete=0, reason=REASON_RUNNING)
             nc.attrs.update(self.attrs)
             self.n = 0
+            self.failed = ""  #: why a write failed ("" while none did)
             self.flush()
         except BaseException:
             self._h5.close()
@@ -200,14 +214,28 @@ class ResultsWriter:
         self._h5.flush()
 
     def append(self, rec) -> None:
-        """Append the records of a chunk (simulate.Records) and flush."""
-        from h5py import h5s
-
+        """Append the records of a chunk (simulate.Records) and flush. A failed write (a full disk, a file-size
+        limit) shrinks the variables back to the records before the chunk and raises ResultsWriteError."""
         n0, n1 = self.n, self.n + len(rec.t)
         if n1 == n0:
             return
         data = dict(time=rec.t)
         data.update((name, d) for name, _dims, d, _u, _l in dataset_rows(rec))
+        try:
+            self._write(data, n0, n1)
+            self._nc.attrs["simulated_time_s"] = float(rec.t[-1])
+            self.flush()
+        except Exception as e:
+            self.failed = f"writing the records from t = {float(rec.t[0]):.2f} s failed: {_os_reason(e)}"
+            self._shrink(n0)
+            raise ResultsWriteError(f"{self.path}: {self.failed}") from e
+        self.n = n1
+
+    __call__ = append
+
+    def _write(self, data: dict, n0: int, n1: int) -> None:
+        from h5py import h5s
+
         for name, dset in self._dsets.items():  # h5py datasets of the time-dependent variables
             # low-level h5py (5x faster than dset.resize + dset[...] = for ~60 small writes a chunk)
             a = np.ascontiguousarray(data[name], dtype=dset.dtype)
@@ -216,11 +244,14 @@ class ResultsWriter:
             fspace = dset.id.get_space()
             fspace.select_hyperslab((n0,) + (0,) * len(rest), a.shape)
             dset.id.write(h5s.create_simple(a.shape), fspace, a)
-        self.n = n1
-        self._nc.attrs["simulated_time_s"] = float(rec.t[-1])
-        self.flush()
 
-    __call__ = append
+    def _shrink(self, n: int) -> None:
+        """Back to n records after a failed write (best effort: the close salvages the file otherwise)."""
+        for dset in self._dsets.values():
+            try:
+                dset.id.set_extent((n, *dset.shape[1:]))
+            except Exception:  # noqa: BLE001
+                pass
 
     def set_attrs(self, **attrs) -> None:
         a = {k: v for k, v in attrs.items() if v is not None}
@@ -232,10 +263,12 @@ class ResultsWriter:
         """Final attributes and close (idempotent).
 
         With ``records`` (all the records appended, e.g. kept in memory by the run), the file is then
-        rewritten once, atomically (temporary file, fsync, rename), with a fixed-size time dimension:
+        rewritten once, atomically (atomic_files.rewrite_atomically), with a fixed-size time dimension:
         the same variables, values and attributes, but quick to open (h5netcdf sizes an unlimited dimension
         by visiting every variable, which makes opening the streamed file take seconds). If the rewrite
-        fails, the streamed file stays, closed and complete in its attributes.
+        fails or finds no room, the streamed file stays, closed, its attributes final, and ``rewrite_note``
+        says why. If the streamed file itself could not be closed cleanly (a full disk), it is replaced by the
+        records (salvage): whatever happens, the file holds the records appended, readable.
         """
         if self._h5 is None:
             return
@@ -246,24 +279,73 @@ class ResultsWriter:
             self._nc.attrs.update(a)
             self.flush()
             self._nc.close()
+        except Exception as e:  # noqa: BLE001
+            self.failed = self.failed or f"closing the file failed: {_one_line(e)}"
         finally:
-            self._h5.close()
+            # h5netcdf closes again when collected unless marked closed, and after a failed flush that second
+            # close touches the closed HDF5 file: a segmentation fault
+            self._nc._closed = True
+            self._dsets = {}
+            try:
+                self._h5.close()
+            except Exception as e:  # noqa: BLE001
+                self.failed = self.failed or f"closing the file failed: {_one_line(e)}"
             self._h5 = None
-        if records is not None and len(records.t) == self.n:
-            self._rewrite(build_dataset(records, attrs=self.attrs))
+        if records is None or len(records.t) != self.n:
+            return
+        ds = build_dataset(records, attrs=self.attrs)
+        self.rewrite_note = rewrite_atomically(ds, self.path)
+        if self.rewrite_note and self.failed and not readable(self.path, self.n):
+            self.rewrite_note = salvage(ds, self.path)
 
-    def _rewrite(self, ds: xr.Dataset) -> None:
-        import os
 
-        tmp = self.path.with_name(self.path.name + ".tmp")
-        try:
-            ds.to_netcdf(tmp, engine="h5netcdf")
-            with open(tmp, "rb+") as f:
-                os.fsync(f.fileno())
-            os.replace(tmp, self.path)
-        finally:
-            if tmp.exists():
-                tmp.unlink()
+class ResultsWriteError(OSError):
+    """The results file could not be written (full disk, quota, file-size limit, I/O error): exit code 5."""
+
+
+def _one_line(e: BaseException) -> str:
+    text = " ".join(str(e).split())
+    return f"{type(e).__name__}: {text}" if text else type(e).__name__
+
+
+def _os_reason(e: BaseException) -> str:
+    """The operating system's reason inside an HDF5 error ("error message = 'No space left on device'")."""
+    import re
+
+    m = re.search(r"errno = (\d+), error message = '([^']*)'", str(e))
+    if m:
+        return f"{m.group(2)} (errno {m.group(1)})"
+    return getattr(e, "strerror", None) or _one_line(e)
+
+
+def readable(path: Path, n: int) -> bool:
+    """The file opens as a dataset of n records."""
+    try:
+        with xr.open_dataset(path, engine="h5netcdf") as ds:
+            return ds.sizes.get("time", -1) == n
+    except Exception:  # noqa: BLE001
+        return False
+
+
+def salvage(ds: xr.Dataset, path: Path) -> str:
+    """Replace an unreadable results file by ``ds`` (in memory) where the damaged file was: its space is freed
+    first, so this fits where the rewrite did not. Returns what happened."""
+    try:
+        Path(path).unlink(missing_ok=True)
+        ds.to_netcdf(path, engine="h5netcdf")
+        return "the streamed file was damaged by the failed write; rewritten from the records in memory"
+    except Exception as e:  # noqa: BLE001
+        return f"could not save the records ({_one_line(e)})"
+
+
+def estimated_bytes(layout, n_records: int, chunk_records: int = 100) -> int:
+    """Size of a results file of n_records (streamed: whole chunks of chunk_records), bytes, with 200 kB for the
+    attributes and the HDF5 metadata (measured: about 100 kB)."""
+    ds = build_dataset(Records.empty(layout))
+    per = sum(v.dtype.itemsize * int(np.prod([ds.sizes[d] for d in v.dims if d != "time"]))
+              for v in ds.variables.values() if "time" in v.dims)
+    n = -(-max(n_records, 1) // chunk_records) * chunk_records
+    return per * n + 200_000
 
 
 def write_csv(ds: xr.Dataset, path: Path) -> None:

@@ -6,7 +6,7 @@
 the chunk boundaries. ``run`` is the one run loop, for ``simulate()`` and the command line alike: after every
 chunk it calls the health monitor, the sink that keeps or writes the records, and the progress display.
 
-``simulate`` is a pure function of picklable inputs (aircraft, scenario): no global state.
+``simulate`` (tiltwing.api) is a pure function of picklable inputs (aircraft, scenario): no global state.
 """
 
 from __future__ import annotations
@@ -220,31 +220,12 @@ def run_records(aircraft: Aircraft, scenario: Scenario, chunk_s: float = 1.0, pr
     return sim.records()
 
 
-def simulate(aircraft: Aircraft | None = None, scenario: Scenario | None = None, progress=None):
-    """Fly a scenario with an aircraft (packaged defaults when None) and return the results xarray Dataset.
+def simulate(aircraft=None, scenario=None, **options):
+    """Fly a scenario and return the results Dataset: ``tiltwing.api.simulate`` (the package API), re-exported
+    here where it always lived; the run loop it uses is ``run`` above."""
+    from .api import simulate as _simulate
 
-    The same run loop and health checks as ``tiltwing fly``: the dataset's attributes ``status``
-    ("ok", "numerical failure", "non-finite state"), ``failure`` and ``warnings`` say how the run went, and
-    the records stop at a failure. A pure function of its (picklable) inputs: run many side by side.
-    ``progress``, if given, is called with the Simulation after every simulated second.
-    """
-    from .config import load_aircraft, load_scenario
-    from .health import Monitor
-    from .results import build_dataset
-
-    aircraft = load_aircraft() if aircraft is None else aircraft
-    scenario = load_scenario() if scenario is None else scenario
-    sim = Simulation(aircraft, scenario)
-    monitor = Monitor(sim.model, sim.layout, scenario.solver.output_step_s)
-    failure = run(sim, progress=progress, monitor=monitor)
-    warnings = monitor.finish()
-    n = failure.record + 1 if failure is not None and failure.record is not None else sim.n_rec
-    rec = sim.records(0, n)
-    attrs = run_attributes(aircraft, scenario, rec)
-    if failure is not None:
-        attrs.update(status="numerical failure", complete=0, failure=failure.message(), **failure.attrs())
-    attrs.update(n_warnings=len(warnings), warnings=monitor.summary())
-    return build_dataset(rec, attrs=attrs)
+    return _simulate(aircraft, scenario, **options)
 
 
 def run_attributes(aircraft: Aircraft, scenario: Scenario, rec: Records) -> dict:

@@ -58,7 +58,7 @@ def five_blades():
 
 @pytest.fixture(scope="module")
 def three_blades():
-    return simulate(aircraft_from_dict({"rotor": {"blades": 3}}), load_scenario())
+    return simulate(aircraft_from_dict({"rotor": {"blades": 3}}), load_scenario(), check=False)  # misses the climb
 
 
 def test_five_blades_fly_the_mission(five_blades):
