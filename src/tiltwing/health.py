@@ -42,7 +42,7 @@ class Limits:
     drift_rad: float = 1e-8  #: driving-constraint drift (tilt, azimuth, pitch of each blade from blade 0)
     flap_margin_deg: float = 2.0  #: how far beyond a flap stop a blade may go
     ground_margin_m: float = 0.2  #: how far below its static position on the gear the fuselage may go
-    warning_gap_s: float = 0.05  #: limit episodes closer than this are reported as one
+    warning_gap_s: float = 0.05  #: limit episodes closer than this (or than one output step) are reported as one
     max_reported: int = 5  #: episodes of one kind reported as they happen (all are kept in the results file)
 
 
@@ -97,7 +97,9 @@ class _Episode:
     """Track one warning condition across chunks: consecutive records (gaps < gap_s merged)."""
 
     def __init__(self, kind: str, what: str, gap: float, dt: float):
-        self.kind, self.what, self.gap, self.dt = kind, what, gap, dt
+        # consecutive records always belong to one episode: with a coarse output step (dt > gap) a gap of one
+        # output step is no gap (it made one held limit into an episode per record)
+        self.kind, self.what, self.gap, self.dt = kind, what, max(gap, dt), dt
         self.start: float | None = None
         self.last = 0.0
         self.phase = ""

@@ -16,6 +16,7 @@ from pathlib import Path
 from .atomic_files import write_error
 
 EXIT_INPUT, EXIT_WRITE = 2, 5  # the command line's codes (cli.EXIT_CODES)
+NAME_MAX = 255  #: bytes in one file or folder name (Linux file systems; os.pathconf PC_NAME_MAX)
 
 
 class OutputError(Exception):
@@ -39,12 +40,23 @@ def _printable(p) -> str:
     return text if text.isprintable() else repr(text)
 
 
+def check_names(path: Path, option: str) -> None:
+    """Every part of ``path`` within the file system's name limit (before anything stats it: a stat of an
+    over-long name raises instead of answering)."""
+    for part in Path(path).parts:
+        n = len(os.fsencode(part))
+        if n > NAME_MAX:
+            raise OutputError(f"{option} {_printable(path)}: the name {_printable(part[:20])}... is {n} bytes, "
+                              f"the file system allows {NAME_MAX}")
+
+
 def ensure_folder(folder: Path, option: str) -> Path:
     """Create ``folder`` if needed; it must be a writable folder."""
     folder = Path(folder)
     shown = _printable(folder)
+    check_names(folder, option)
     if folder.exists() and not folder.is_dir():
-        raise OutputError(f"{option} {shown}: is a file, not a folder")
+        raise OutputError(f"{option} {shown}: cannot create the output folder: a file of that name is in the way")
     try:
         folder.mkdir(parents=True, exist_ok=True)
     except (OSError, ValueError) as e:
@@ -61,29 +73,21 @@ def check_target(path: Path, overwrite: bool, option: str) -> Path:
     """A file about to be written: not a folder, not a symbolic link, not existing unless ``overwrite``."""
     path = Path(path)
     shown = _printable(path)
+    check_names(path, option)
     if path.is_symlink():
         raise OutputError(f"{option}: {shown} is a symbolic link (to {_printable(os.readlink(path))}); tiltwing "
                           "does not write through links: remove it or choose another name")
     if path.is_dir():
-        raise OutputError(f"{option}: {shown} is a folder; give a file name (e.g. {shown}/{path.name or 'x'}.toml)")
+        raise OutputError(f"{option}: {shown} is a folder where a file is to be written; remove it or choose "
+                          "another name")
     if path.exists() and not overwrite:
         raise OutputError(f"{shown} exists; pass --overwrite to replace it, or choose another {option}")
-    try:
-        max_name = os.pathconf(path.parent if str(path.parent) else ".", "PC_NAME_MAX")
-    except (OSError, ValueError):
-        max_name = 255
-    if len(os.fsencode(path.name)) > max_name:
-        raise OutputError(f"{option}: {shown}: the file name is {len(os.fsencode(path.name))} bytes, the file "
-                          f"system allows {max_name}")
     return path
 
 
 def prepare_results(folder: Path, name: str, overwrite: bool, option: str = "--out") -> Path:
     """The results file ``folder/name`` of a run, its folder created and writable."""
     folder = Path(folder)
-    if len(os.fsencode(folder.name)) > 255:
-        raise OutputError(f"{option} {_printable(folder)}: the folder name is {len(os.fsencode(folder.name))} "
-                          "bytes, the file system allows 255")
     ensure_folder(folder, option)
     return check_target(folder / name, overwrite, option)
 
@@ -91,6 +95,7 @@ def prepare_results(folder: Path, name: str, overwrite: bool, option: str = "--o
 def prepare_file(path: Path, overwrite: bool, option: str) -> Path:
     """A single output file (``config -o``): its folder must exist (a typo is not silently created)."""
     path = Path(path)
+    check_names(path, option)
     if path.is_dir():
         raise OutputError(f"{option} {_printable(path)}: is a folder; give a file name, e.g. "
                           f"{_printable(path / 'aircraft.toml')}")

@@ -94,6 +94,8 @@ def _resolve_airfoil(v: str, info: ValidationInfo) -> str:
     if not p.is_absolute():
         p = base / p
     p = p.resolve()
+    if p.is_dir():
+        raise fail(("", v, f"an airfoil table file, not a folder ({p} is a folder)"))
     if not p.is_file():
         names = ", ".join(f"'{n}'" for n in PACKAGED_AIRFOILS)
         raise fail(("", v, f"an existing airfoil table file (looked for {p}) or a packaged name: {names}"))

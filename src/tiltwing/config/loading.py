@@ -99,8 +99,10 @@ def _read(path: str | Path, what: str) -> tuple[dict[str, Any], str, Path]:
         raise ConfigError([Problem(file, "", f"not a usable file path ({e})", kind="file")], what) from None
     if not file.isprintable():
         file = repr(file)
+    if p.is_dir():
+        raise ConfigError([Problem(file, "", "is a folder, not a TOML file", kind="file")], what)
     try:
-        text = p.read_text(encoding="utf-8")
+        text = p.read_text(encoding="utf-8").removeprefix("\ufeff")  # a byte-order mark (Windows editors)
     except FileNotFoundError:
         raise ConfigError([Problem(file, "", f"file not found (cwd {Path.cwd()})", kind="file")], what) from None
     except UnicodeDecodeError as e:
@@ -213,6 +215,16 @@ _STIFF_MODES = (
 )
 
 
+def _mass_source(aircraft: Aircraft, prop: str) -> str:
+    """The mass fields an effective inertia comes from, with their values (a too-light blade names itself)."""
+    b = aircraft.blade
+    if prop == "total_mass_kg":
+        return (f"from fuselage.mass_kg = {aircraft.fuselage.mass_kg:g}, wing.mass_kg = {aircraft.wing.mass_kg:g}, "
+                f"hub.mass_kg = {aircraft.hub.mass_kg:g}, blade.mass_kg = {b.mass_kg:g} kg")
+    links = f", blade.flap_link_mass_kg = {b.flap_link_mass_kg:g} kg" if prop == "flap_inertia_kg_m2" else ""
+    return f"from blade.mass_kg = {b.mass_kg:g} kg{links}"
+
+
 def _field(model: BaseModel, path: str) -> Any:
     for part in path.split("."):
         model = getattr(model, part)
@@ -304,9 +316,9 @@ def _step_problems(aircraft: Aircraft, scenario: Scenario, add, aircraft_source:
             limit = MAX_STEP_X_RATE * m / h
             rule, got = f"step x c / {sym} <= {MAX_STEP_X_RATE:g}", f"step x c / {sym}"
         add(path, _field(aircraft, path),
-            f"<= {limit:.3g} {unit} {step} ({rule}; {sym} = {m:.4g} {m_unit}, {what} (Aircraft.{prop}); got "
-            f"{got} = {x:.3g}: the explicit RK4 step diverges beyond about 2.8); soften it, or take a shorter step",
-            file=aircraft_source)
+            f"<= {limit:.3g} {unit} {step} ({rule}; {sym} = {m:.4g} {m_unit}, {what} (Aircraft.{prop}), "
+            f"{_mass_source(aircraft, prop)}; got {got} = {x:.3g}: the explicit RK4 step diverges beyond about "
+            "2.8); soften it, take a shorter step, or check the masses", file=aircraft_source)
     x = rates.get("aero")
     if x is not None and x > MAX_STEP_X_AERO_RATE:
         a, c, k = aircraft.air.speed_of_sound_m_s, r.chord_m, r.bl_time_constant_factor
@@ -322,6 +334,6 @@ def _step_problems(aircraft: Aircraft, scenario: Scenario, add, aircraft_source:
             f"<= {MAX_STEP_X_RATE * 8.0 / (gamma * omega):.3g} s for the aerodynamic flap damping of the blades, "
             f"gamma Omega / 8 = {gamma * omega / 8.0:.4g} 1/s with spin_up.rotor_speed_rad_s = {omega:g} rad/s and "
             f"the Lock number gamma = rho a c R^4 / I_beta = {gamma:.4g} (air.density_kg_m3 = "
-            f"{aircraft.air.density_kg_m3:g} kg/m^3, I_beta = {aircraft.flap_inertia_kg_m2:.4g} kg m^2 in "
-            f"{aircraft_source}) (step x gamma Omega / 8 <= {MAX_STEP_X_RATE:g}; got {x:.3g}: the explicit RK4 "
+            f"{aircraft.air.density_kg_m3:g} kg/m^3, I_beta = {aircraft.flap_inertia_kg_m2:.4g} kg m^2 "
+            f"{_mass_source(aircraft, 'flap_inertia_kg_m2')} in {aircraft_source}) (step x gamma Omega / 8 <= {MAX_STEP_X_RATE:g}; got {x:.3g}: the explicit RK4 "
             "step diverges beyond about 2.8)")
