@@ -218,6 +218,9 @@ def _fly(args, guard: SignalGuard) -> int:
         nc = prepare_results(out, "results.nc", overwrite=args.overwrite, option="--out")
     except OutputError as e:
         return _fail(str(e), e.code)
+    code = _room_for_results(nc, aircraft, scenario)  # before the model is built: quick to refuse
+    if code is not None:
+        return code
     from .config import ConfigError
     from .health import Monitor
     from .results import ResultsWriteError, ResultsWriter
@@ -286,16 +289,25 @@ def _fail(msg: str, code: int) -> int:
     return code
 
 
-def _open_writer(cls, nc: Path, sim, attrs: dict, overwrite: bool):
-    """(ResultsWriter, None), or (None, exit code) after the message: no room (5), cannot create (2 or 5)."""
-    from .atomic_files import space_problem, write_error
+def _room_for_results(nc: Path, aircraft, scenario) -> int | None:
+    """EXIT_WRITE after the message when the results file cannot fit (free space, ``ulimit -f``), else None."""
+    from .atomic_files import space_problem
+    from .model import build_layout
     from .results import estimated_bytes
 
-    need = estimated_bytes(sim.layout, len(sim.rec_t))
-    why = space_problem(nc.parent, need)
+    sol = scenario.solver
+    n_rec = int(round(sol.end_time_s / sol.output_step_s)) + 1
+    why = space_problem(nc.parent, estimated_bytes(build_layout(aircraft, scenario), n_rec))
     if why:
-        return None, _fail(f"{nc}: no room for the results: {why}; free some space, raise the limit, or "
-                           "choose another --out (nothing was flown)", EXIT_WRITE)
+        return _fail(f"{nc}: no room for the results: {why}; free some space, raise the limit, or choose "
+                     "another --out (nothing was flown)", EXIT_WRITE)
+    return None
+
+
+def _open_writer(cls, nc: Path, sim, attrs: dict, overwrite: bool):
+    """(ResultsWriter, None), or (None, exit code) after the message: cannot create (2, or 5 for a full disk)."""
+    from .atomic_files import write_error
+
     try:
         return cls(nc, sim.layout, attrs=attrs, overwrite=overwrite), None
     except FileExistsError as e:
