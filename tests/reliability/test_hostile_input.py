@@ -251,3 +251,26 @@ def test_os_environment_independent_of_cwd(tmp_path, run_main, monkeypatch):
     write(tmp_path / "s.toml", "[solver]\nend_time_s = 40.0\n")
     rc, _, err = run_main("fly", "--scenario", "s.toml", "--out", "rel", "--quiet")
     assert rc == 2 and "s.toml" in err and os.listdir(tmp_path) == ["s.toml"]  # no folder made for a refused run
+
+
+def test_one_warning_per_held_limit_at_a_coarse_output_step():
+    """With the output step (0.1 s) above the 0.05 s merge gap, a limit held over consecutive records is one
+    episode, not one per record; a real gap of two output steps still splits it."""
+    import numpy as np
+
+    from tiltwing.health import _Episode
+
+    ep = _Episode("thrust_upper", "thrust command held", gap=0.05, dt=0.1)
+    t = np.arange(20) * 100 * 0.001  # as the run loop computes them (step x h): 0.30000000000000004, ...
+    held = (t >= 0.3) & (t <= 1.2) | (t >= 1.5)
+    out = ep.feed(t, held, np.ones_like(t)) + ep.finish()
+    assert [(round(w.start_s, 9), round(w.end_s, 9)) for w in out] == [(0.3, 1.3), (1.5, 2.0)]  # 8 before
+
+
+def test_coarse_output_step_run_reports_the_climb_warning_once():
+    """The paper's climb holds the thrust command at T_max once (6.21-7.04 s): at a 0.1 s output step that is
+    still one episode."""
+    from tiltwing import simulate
+
+    ds = simulate(None, {"solver": {"end_time_s": 7.5, "output_step_s": 0.1}})
+    assert int(ds.attrs["n_warnings"]) == 1 and "thrust_upper: 1 episode(s)" in ds.attrs["warnings"]
