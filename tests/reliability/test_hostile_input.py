@@ -99,14 +99,23 @@ def test_byte_order_mark_is_read(tmp_path):
     assert load_aircraft(f).rotor.radius_m == 5.5
 
 
-def test_feasible_paper_flight_accepted():
-    """The bounds leave the paper's flight its margins: climb reach 3.7 x the 200 ft asked (module docstring
-    of tiltwing.mission), cruise bound 3.4 x the 200 kt."""
+def test_feasibility_bounds():
+    """The climb bound is (1/2) a t^2 + 3 ft with a = (1.2 T_max - W) / m: for the reference aircraft T_max =
+    0.16 sigma rho A (Omega R)^2 = 70560 N, W = 19613.3 N, m = 2000 kg, t = 4 s: 856.8 ft, so 850 ft is
+    accepted and 860 ft refused; the paper's 200 ft has 4.3 x margin. The cruise bound, where the fuselage drag
+    rho/2 V^2 f_x (f_x = 1 m^2) reaches 1.2 T_max: V = 371.8 m/s = 722.7 kt."""
     from tiltwing.api import check_inputs
-    from tiltwing.config import load_aircraft, load_scenario, scenario_from_dict
+    from tiltwing.config import ConfigError, load_aircraft, load_scenario, scenario_from_dict
 
-    check_inputs(load_aircraft(), load_scenario())  # no ConfigError
-    check_inputs(load_aircraft(), scenario_from_dict({"climb": {"altitude_ft": 700.0}}))  # inside the bound
+    a = load_aircraft()
+    check_inputs(a, load_scenario())  # the paper's flight: no ConfigError
+    check_inputs(a, scenario_from_dict({"climb": {"altitude_ft": 850.0}}))
+    with pytest.raises(ConfigError, match=r"climb.altitude_ft = 860.0: expected <= 857 ft"):
+        check_inputs(a, scenario_from_dict({"climb": {"altitude_ft": 860.0}}))
+    check_inputs(a, scenario_from_dict({"cruise": {"speed_kt": 400.0}}))  # flown, then judged (exit 4)
+    draggy = a.model_copy(update={"fuselage": a.fuselage.model_copy(update={"flat_plate_area_x_m2": 4.0})})
+    with pytest.raises(ConfigError, match=r"cruise.speed_kt = 400.0: expected <= 361 kt"):  # 722.7 / 2
+        check_inputs(draggy, scenario_from_dict({"cruise": {"speed_kt": 400.0}}))
 
 
 # --- small commands: config, plot, fly --out (exit 2, the option and the path named)
