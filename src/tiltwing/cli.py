@@ -329,6 +329,11 @@ def _conclude(args, scenario, out: Path, nc: Path, sim, writer, monitor, guard, 
         _warning_totals(monitor, nc)
         return EXIT_NUMERICAL
     _finalize(writer, sim, monitor, guard, complete=True, reason="completed")
+    if guard.pending is not None:  # a stop signal held while the file was closed: honour it now
+        stop, guard.pending = Interrupted(guard.pending), None
+        sys.stderr.write(f"tiltwing: {stop.reason} as the run ended; the results in {nc} are complete "
+                         "(no CSV, figures or summary)\n")
+        return stop.exit_code
     if writer.rewrite_note:
         sys.stderr.write(f"tiltwing: note: {nc} is complete but was {writer.rewrite_note}; it opens more slowly\n")
     try:

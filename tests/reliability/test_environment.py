@@ -202,3 +202,26 @@ def test_no_room_for_the_final_rewrite(tmp_path, run_main, monkeypatch):
     ds = load(tmp_path / "o" / "results.nc")
     assert int(ds.attrs["complete"]) == 1 and ds.sizes["time"] == 101
 
+
+
+def test_sigterm_while_the_file_is_closed(tmp_path, run_main, monkeypatch):
+    """SIGTERM arriving while the results file is closed and rewritten: held until the file is whole, then
+    honoured (exit 143), the results complete."""
+    import os
+
+    from tiltwing.results import ResultsWriter
+
+    real = ResultsWriter.close
+
+    def close_under_sigterm(self, *args, **kwargs):
+        os.kill(os.getpid(), signal.SIGTERM)  # the handler runs at once, inside the critical section: held
+        return real(self, *args, **kwargs)
+
+    monkeypatch.setattr(ResultsWriter, "close", close_under_sigterm)
+    s = write(tmp_path / "s.toml", "[solver]\nend_time_s = 1.0\n")
+    rc, out, err = run_main("fly", "--scenario", s, "--out", tmp_path / "o", "--quiet")
+    assert rc == 143, err
+    assert "terminated (SIGTERM) as the run ended" in err and "are complete" in err
+    ds = load(tmp_path / "o" / "results.nc")
+    assert int(ds.attrs["complete"]) == 1 and ds.sizes["time"] == 101
+    assert not list((tmp_path / "o").glob("*.png"))  # stopped before the figures
