@@ -283,3 +283,28 @@ def test_coarse_output_step_run_reports_the_climb_warning_once():
 
     ds = simulate(None, {"solver": {"end_time_s": 7.5, "output_step_s": 0.1}})
     assert int(ds.attrs["n_warnings"]) == 1 and "thrust_upper: 1 episode(s)" in ds.attrs["warnings"]
+
+
+def test_progress_says_whether_the_kernels_compile(tmp_path, monkeypatch):
+    """"compiling ..." only when the cache folder holds no index of the time loop's kernel, else "loading ..."
+    (the message used to promise a compilation when the kernels were cached)."""
+    import io
+
+    import tiltwing._cache as cache
+    from tiltwing.cli import Progress
+
+    monkeypatch.setattr(cache, "CACHE_DIR", tmp_path)
+    shown = io.StringIO()
+    Progress(1.0, stream=shown).warming()
+    assert shown.getvalue().startswith("compiling the kernels") and str(tmp_path) in shown.getvalue()
+    (tmp_path / "tiltwing_x").mkdir()
+    (tmp_path / "tiltwing_x" / "timeloop.advance-37.py311.nbi").write_bytes(b"")
+    shown = io.StringIO()
+    Progress(1.0, stream=shown).warming()
+    assert shown.getvalue().startswith("loading the compiled kernels from the cache")
+
+
+def test_summary_has_no_negative_zero():
+    from tiltwing.cli import _fmt
+
+    assert _fmt(-0.0, "8.1f") == "     0.0" and _fmt(-0.04, "8.1f") == "     0.0" and _fmt(-0.06, "8.1f") == "    -0.1"
