@@ -35,7 +35,7 @@ EXIT_CODES = {
     EXIT_INPUT: "bad input or command line (the message names the file, field, value and limit)",
     EXIT_NUMERICAL: "numerical failure (time, phase, quantity named; results up to it kept)",
     EXIT_MISSED: "manoeuvre missed: the run completed but missed a mission criterion (results complete)",
-    EXIT_WRITE: "cannot write the results: disk full, quota, file-size limit, I/O error (written chunks kept)",
+    EXIT_WRITE: "cannot write the results or stdout: disk full, quota, file-size limit (written chunks kept)",
     128 + signal.SIGHUP: "stopped by SIGHUP (terminal closed); results up to the last chunk kept",
     EXIT_INTERRUPT: "interrupted by SIGINT (Ctrl-C); results up to the last chunk kept",
     128 + signal.SIGQUIT: "stopped by SIGQUIT (Ctrl-\\); results up to the last chunk kept",
@@ -598,12 +598,35 @@ def parser() -> argparse.ArgumentParser:
     return ap
 
 
+def _write_error(e: OSError) -> bool:
+    from .atomic_files import write_error
+
+    return write_error(e)
+
+
+def _silence_stdout() -> None:
+    """After a failed write to stdout, point it at /dev/null so that Python's own flush at exit stays quiet."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError, AttributeError):
+        pass
+
+
 def main(argv=None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     try:
         args = parser().parse_args(argv)
         args.argv = argv
-        return args.fn(args)
+        code = args.fn(args)
+        sys.stdout.flush()  # here, not at exit, where a failure could only be ignored
+        return code
+    except OSError as e:  # the commands handle their files: this is standard output (full disk, closed pipe)
+        if not (isinstance(e, BrokenPipeError) or _write_error(e)):
+            raise
+        _silence_stdout()
+        sys.stderr.write(f"tiltwing: error: cannot write the standard output: {e.strerror or e}\n")
+        return EXIT_WRITE
     except Interrupted as e:
         sys.stderr.write(f"\ntiltwing: {e.reason}\n")
         return e.exit_code

@@ -225,3 +225,17 @@ def test_sigterm_while_the_file_is_closed(tmp_path, run_main, monkeypatch):
     ds = load(tmp_path / "o" / "results.nc")
     assert int(ds.attrs["complete"]) == 1 and ds.sizes["time"] == 101
     assert not list((tmp_path / "o").glob("*.png"))  # stopped before the figures
+
+
+def test_standard_output_full_or_closed():
+    """stdout on a full device (/dev/full) or a pipe closed by the reader: exit 5 with one line, no traceback."""
+    with open("/dev/full", "w") as full:
+        r = subprocess.run([sys.executable, "-m", "tiltwing", "config", "aircraft"], stdout=full,
+                           stderr=subprocess.PIPE, text=True, env=env(), timeout=120)
+    assert r.returncode == 5 and r.stderr == ("tiltwing: error: cannot write the standard output: No space left "
+                                              "on device\n")
+    p = subprocess.Popen([sys.executable, "-m", "tiltwing", "config", "scenario"], stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE, env=env())
+    p.stdout.close()  # the reader went away (as `| head -0` does)
+    err = p.stderr.read().decode()
+    assert p.wait(timeout=120) == 5 and "cannot write the standard output: Broken pipe" in err and "Traceback" not in err
