@@ -328,7 +328,7 @@ def _conclude(args, scenario, out: Path, nc: Path, sim, writer, monitor, guard, 
                          f"draw them with: tiltwing plot {nc}\n")
         _warning_totals(monitor, nc)
         return EXIT_NUMERICAL
-    _finalize(writer, sim, monitor, guard, complete=True, reason="completed")
+    _finalize(writer, sim, monitor, guard, complete=True, reason="completed", extra=_manoeuvre_attrs(sim, scenario))
     if guard.pending is not None:  # a stop signal held while the file was closed: honour it now
         stop, guard.pending = Interrupted(guard.pending), None
         sys.stderr.write(f"tiltwing: {stop.reason} as the run ended; the results in {nc} are complete "
@@ -351,6 +351,16 @@ def _conclude(args, scenario, out: Path, nc: Path, sim, writer, monitor, guard, 
                          f"tiltwing: this is a bug; the traceback is in {log or '(could not write the log)'}; "
                          f"the results in {nc} are complete\n")
         return EXIT_INTERNAL
+
+
+def _manoeuvre_attrs(sim, scenario) -> dict:
+    """``manoeuvre`` ("flown" or "missed") and ``manoeuvre_missed`` of the whole run, as simulate() sets them."""
+    from .api import judge
+    from .mission import missed_message
+    from .results import build_dataset
+
+    missed = judge(build_dataset(sim.records()), scenario)
+    return dict(manoeuvre="missed" if missed else "flown", manoeuvre_missed=missed_message(missed))
 
 
 def _warning_totals(monitor, nc) -> None:

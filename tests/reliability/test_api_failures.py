@@ -116,3 +116,4 @@ def test_missed_manoeuvre_exit_4(tmp_path, run_main, three_blades):
     assert f"files written to {tmp_path / 'o'}/: results.nc" in out
     ds = xr.load_dataset(tmp_path / "o" / "results.nc", engine="h5netcdf")
     assert int(ds.attrs["complete"]) == 1 and ds.sizes["time"] == 1051
+    assert ds.attrs["manoeuvre"] == "missed" and "NOT MET: hover_altitude_error_ft" in ds.attrs["manoeuvre_missed"]
