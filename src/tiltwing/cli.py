@@ -243,6 +243,10 @@ def _fly(args, guard: SignalGuard) -> int:
             writer, code = _open_writer(ResultsWriter, nc, sim, attrs, args.overwrite)
             if writer is None:
                 return code
+        if not args.no_plots:  # the figures of an earlier run would be mistaken for this one's
+            from .plots import remove_figures
+
+            remove_figures(out)
         failure = run(sim, chunk_s=args.chunk_s, progress=progress, monitor=monitor, sink=writer, guard=guard)
     except Interrupted as e:
         _close(progress)

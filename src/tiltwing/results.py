@@ -193,7 +193,7 @@ def build_dataset(rec, attrs: dict | None = None) -> xr.Dataset:
 def write_netcdf(ds: xr.Dataset, path: Path) -> None:
     """Write ``ds`` to ``path`` atomically (rewrite_atomically): an existing file is replaced whole or not at all;
     raises OSError when it could not be written (the old file, if any, is left as it was)."""
-    note = rewrite_atomically(ds, Path(path))
+    note = rewrite_atomically(cf_encoded(ds), Path(path))
     if note:
         raise OSError(note)
 
@@ -238,16 +238,16 @@ class ResultsWriter:
                 v = nc.create_variable(name, c.dims, c.dtype, chunks=(chunk_records,) if name == "time" else None)
                 if name != "time":
                     v[...] = c.values
-                v.attrs.update(c.attrs)
+                v.attrs.update(char_attrs(c.attrs))
             for name, da in ds.data_vars.items():
                 shape = tuple(chunk_records if d == "time" else ds.sizes[d] for d in da.dims)
                 v = nc.create_variable(name, da.dims, da.dtype, chunks=shape)
-                v.attrs.update(da.attrs)
+                v.attrs.update(char_attrs(da.attrs))
             self._dsets = {name: self._h5[name] for name in ["time", *ds.data_vars]}
             self.attrs = dict(ds.attrs)
             self.attrs.update({k: v for k, v in (attrs or {}).items() if v is not None})
             self.attrs.update(complete=0, reason=REASON_RUNNING)
-            nc.attrs.update(self.attrs)
+            nc.attrs.update(char_attrs(self.attrs))
             self.n = 0
             self.failed = ""  #: why a write failed ("" while none did)
             self.flush()
@@ -302,7 +302,7 @@ class ResultsWriter:
     def set_attrs(self, **attrs) -> None:
         a = {k: v for k, v in attrs.items() if v is not None}
         self.attrs.update(a)
-        self._nc.attrs.update(a)
+        self._nc.attrs.update(char_attrs(a))
         self.flush()
 
     def close(self, complete: bool, reason: str, attrs: dict | None = None, records=None) -> None:
@@ -322,7 +322,7 @@ class ResultsWriter:
         a.update(complete=int(bool(complete)), reason=reason)
         self.attrs.update(a)
         try:
-            self._nc.attrs.update(a)
+            self._nc.attrs.update(char_attrs(a))
             self.flush()
             self._nc.close()
         except Exception as e:  # noqa: BLE001
@@ -340,7 +340,7 @@ class ResultsWriter:
         if records is None or len(records.t) != self.n:
             return
         ds = build_dataset(records, attrs=self.attrs)
-        self.rewrite_note = rewrite_atomically(ds, self.path)
+        self.rewrite_note = rewrite_atomically(cf_encoded(ds), self.path)
         if self.rewrite_note and self.failed and not readable(self.path, self.n):
             self.rewrite_note = salvage(ds, self.path)
 
@@ -378,7 +378,7 @@ def salvage(ds: xr.Dataset, path: Path) -> str:
     first, so this fits where the rewrite did not. Returns what happened."""
     try:
         Path(path).unlink(missing_ok=True)
-        ds.to_netcdf(path, engine="h5netcdf")
+        cf_encoded(ds).to_netcdf(path, engine="h5netcdf")
         return "the streamed file was damaged by the failed write; rewritten from the records in memory"
     except Exception as e:  # noqa: BLE001
         return f"could not save the records ({_one_line(e)})"
