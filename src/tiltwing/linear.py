@@ -49,6 +49,12 @@ class Linearization:
         return s, mag, zeta
 
 
+def structural_state_index(layout) -> np.ndarray:
+    """Positions in y of the free coordinates and their rates only."""
+    free = np.flatnonzero(layout.addr.drive == DRIVE_FREE)
+    return np.concatenate([layout.blocks["q"].start + free, layout.blocks["qdot"].start + free])
+
+
 def free_state_index(layout) -> np.ndarray:
     """Positions in y of the plant's free states: free coordinates and their rates, aero, inflow."""
     free = np.flatnonzero(layout.addr.drive == DRIVE_FREE)
@@ -57,14 +63,16 @@ def free_state_index(layout) -> np.ndarray:
                            np.arange(b["aero"].start, b["aero"].stop), np.arange(b["inflow"].start, b["inflow"].stop)])
 
 
-def linearize(sim, y=None, u=None, step: float = 1e-6) -> Linearization:
-    """A and B of the plant of ``sim`` (a timeloop.Simulation) about state y (default: its current state) and
-    inputs u (default: zero accelerations, i.e. the drives at constant rate)."""
+def linearize(sim, y=None, u=None, step: float = 1e-6, index=None) -> Linearization:
+    """A and B of the plant of ``sim`` (a timeloop.Simulation, or anything with ``model`` and ``layout``)
+    about state y (default: its current state) and inputs u (default: zero accelerations, i.e. the drives at
+    constant rate). ``index``: a subset of the free states (default: all of them), e.g. the structural ones
+    in vacuum, where the frozen section states couple to nothing."""
     m, lay = sim.model, sim.layout
     y0 = np.array(sim.y if y is None else y, float)
     u0 = np.zeros(len(INPUTS)) if u is None else np.asarray(u, float)
     w = make_work(m, lay.n_diag)
-    idx = free_state_index(lay)
+    idx = free_state_index(lay) if index is None else np.asarray(index, np.int64)
 
     def f(y, u):
         plant_derivatives(m, w, y, u)
