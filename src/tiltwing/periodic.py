@@ -45,23 +45,28 @@ class Rig:
     omega: float  #: rotor speed, rad/s
     n_per_rev: int  #: integration steps per revolution
     mass: float  #: total mass, kg
+    periodic_tol: float = 1e-5  #: rad, m/s: the state repeats after one revolution (trim's convergence test)
+    max_rev: int = 80  #: revolutions marched at most per periodic state
 
     @property
     def h(self) -> float:
         return 2.0 * math.pi / (self.omega * self.n_per_rev)
 
 
-def make_rig(aircraft, omega: float, vacuum: bool = False, clamp=("x", "z"), ground: bool = False) -> Rig:
-    """The rig at rotor speed omega (rad/s); clamp=() gives the free aircraft (for time simulation)."""
+def make_rig(aircraft, omega: float, vacuum: bool = False, clamp=("x", "z"), ground: bool = False,
+             max_step: float = MAX_STEP_S, **tolerances) -> Rig:
+    """The rig at rotor speed omega (rad/s); clamp=() gives the free aircraft (for time simulation).
+    max_step (s): at most the model's stability limit (config MAX_STEP_S, 2 ms); the periodic state is the
+    same at any stable step (docs/model.md "Integrator"). tolerances: Rig.periodic_tol, Rig.max_rev."""
     sc = scenario_from_dict({"spin_up": {"rotor_speed_rad_s": omega},
                              "rig": {"rotor_speed": "held", "vacuum": bool(vacuum), "controller_enabled": False}})
     m, lay = build_model(aircraft, sc, collective="external")
     lay = Layout.build(lay.bodies, lay.coordinates, lay.n_blades, lay.n_points, clamped=tuple(clamp),
                        section_radii=lay.section_radii, static_z=lay.static_z if ground else 0.0)
     m = m._replace(addr=lay.addr)
-    n = max(8, int(math.ceil(2.0 * math.pi / (omega * MAX_STEP_S))))
+    n = max(8, int(math.ceil(2.0 * math.pi / (omega * max_step))))
     return Rig(model=m, layout=lay, work=make_work(m, lay.n_diag), omega=float(omega), n_per_rev=n,
-               mass=aircraft.total_mass_kg)
+               mass=aircraft.total_mass_kg, **tolerances)
 
 
 def flight_state(rig: Rig, speed: float, climb: float, tilt: float, collective: float, v0: float) -> np.ndarray:
@@ -137,10 +142,12 @@ def revolution_mean(rig: Rig, rec, y_end: np.ndarray) -> RevolutionMean:
                           states=states, periodicity=float(np.abs(y_end[keep] - states[0][keep]).max()))
 
 
-def periodic_state(rig: Rig, y: np.ndarray, tol: float = 1e-4, periodic_tol: float = 1e-5, max_rev: int = 80,
-                   min_rev: int = 2):
+def periodic_state(rig: Rig, y: np.ndarray, tol: float = 1e-4, periodic_tol: float | None = None,
+                   max_rev: int | None = None, min_rev: int = 2):
     """March y (in place) until one revolution's mean accelerations change by less than tol (m/s^2) from the
     last and the state repeats within periodic_tol (rad, m/s); returns (RevolutionMean, revolutions marched)."""
+    periodic_tol = rig.periodic_tol if periodic_tol is None else periodic_tol
+    max_rev = rig.max_rev if max_rev is None else max_rev
     march(rig, y, min_rev)
     last = None
     for n in range(1, max_rev + 1):

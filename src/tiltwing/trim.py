@@ -33,7 +33,6 @@ KT = 0.514444  # m/s per knot
 FT = 0.3048  # m per foot
 DEG = math.pi / 180.0
 ACCEL_TOL = 1e-3  # m/s^2: trimmed force balance (1e-4 g)
-PERIODIC_TOL = 1e-5  # rad, m/s: the rotor's state repeats after one revolution
 MAX_ITER = 20
 
 
@@ -108,10 +107,10 @@ def initial_collective(aircraft, cond: Condition, tilt: float) -> float:
     return 6.0 * C_T / (aircraft.solidity * 2.0 * math.pi) + 1.5 * lam
 
 
-def _evaluate(rig, y, collective, tilt):
+def _evaluate(rig, y, collective, tilt, tol):
     periodic.set_collective(rig, y, collective)
     periodic.set_tilt(rig, y, tilt)
-    mean, _ = periodic.periodic_state(rig, y, tol=0.1 * ACCEL_TOL, periodic_tol=PERIODIC_TOL)
+    mean, _ = periodic.periodic_state(rig, y, tol=0.1 * tol)
     return mean
 
 
@@ -119,9 +118,9 @@ def _limits(sc_controller):
     return sc_controller.collective_min_deg * DEG, sc_controller.collective_max_deg * DEG
 
 
-def solve_collective(aircraft, cond: Condition, rig=None, y=None, tilt=None) -> Trim:
-    """Trim the collective for a_z = 0 at the given tilt (cond.tilt or ``tilt``): hover, climb, or level
-    flight at a given tilt (a_x is then the acceleration available)."""
+def solve_collective(aircraft, cond: Condition, rig=None, y=None, tilt=None, tol: float = ACCEL_TOL) -> Trim:
+    """Trim the collective for |a_z| < tol (m/s^2) at the given tilt (cond.tilt or ``tilt``): hover, climb,
+    or level flight at a given tilt (a_x is then the acceleration available). y: a warm start (rig layout)."""
     from .config import load_scenario
 
     check_condition(aircraft, cond)
@@ -134,41 +133,42 @@ def solve_collective(aircraft, cond: Condition, rig=None, y=None, tilt=None) -> 
         y = periodic.flight_state(rig, cond.speed, cond.climb, tilt, th0, v0 if tilt < 1.0 else 1.0)
     else:
         th0 = float(y[rig.layout.addr.q + rig.layout.addr.pitch[0]])
-    theta, mean, n = _secant(aircraft, rig, y, th0, tilt, lo, hi)
+    theta, mean, n = _secant(rig, y, th0, tilt, lo, hi, tol)
     return _converged(cond, theta, tilt, mean, y, rig, n)
 
 
-def _secant(aircraft, rig, y, th0, tilt, lo, hi):
+def _secant(rig, y, th0, tilt, lo, hi, tol):
     """Secant iterations on a_z(theta) with the collective limits as walls."""
-    th_a, f_a = th0, _evaluate(rig, y, th0, tilt)
+    th_a, f_a = th0, _evaluate(rig, y, th0, tilt, tol)
+    if abs(f_a.accel_z) < tol:
+        return th_a, f_a, 1
     th_b = float(np.clip(th0 + (1.0 if f_a.accel_z < 0 else -1.0) * DEG, lo, hi))
-    mean = _evaluate(rig, y, th_b, tilt)
-    f_b = mean
+    f_b = _evaluate(rig, y, th_b, tilt, tol)
     for n in range(MAX_ITER):
-        if abs(f_b.accel_z) < ACCEL_TOL:
+        if abs(f_b.accel_z) < tol:
             return th_b, f_b, n + 2
         slope = (f_b.accel_z - f_a.accel_z) / (th_b - th_a) if th_b != th_a else float("nan")
         if not slope > 0.0:  # thrust no longer rises with collective: stall, or the wrong side of the thrust peak
-            raise TrimError(f"trim did not converge: a_z = {f_b.accel_z:.3g} m/s^2 (limit {ACCEL_TOL:g}) and the "
+            raise TrimError(f"trim did not converge: a_z = {f_b.accel_z:.3g} m/s^2 (limit {tol:g}) and the "
                             f"vertical force no longer rises with collective at {th_b / DEG:.2f} deg (rotor stall "
-                            "or thrust limit)", "accel_z", f_b.accel_z, ACCEL_TOL)
-        step = float(np.clip(-f_b.accel_z / slope, -5 * DEG, 5 * DEG))
+                            "or thrust limit)", "accel_z", f_b.accel_z, tol)
+        step = float(np.clip(-f_b.accel_z / slope, -10 * DEG, 10 * DEG))
         th_new = float(np.clip(th_b + step, lo, hi))
         if th_new == th_b:
             side = "maximum" if th_b == hi else "minimum"
-            raise TrimError(f"trim cannot exist: a_z = {f_b.accel_z:.3g} m/s^2 (limit {ACCEL_TOL:g}) at the "
+            raise TrimError(f"trim cannot exist: a_z = {f_b.accel_z:.3g} m/s^2 (limit {tol:g}) at the "
                             f"{side} collective {th_b / DEG:g} deg (controller.collective_{side[:3]}_deg)",
                             "collective_deg", th_b / DEG, th_b / DEG)
         th_a, f_a = th_b, f_b
-        th_b, f_b = th_new, _evaluate(rig, y, th_new, tilt)
+        th_b, f_b = th_new, _evaluate(rig, y, th_new, tilt, tol)
     raise TrimError(f"trim did not converge in {MAX_ITER} iterations: a_z = {f_b.accel_z:.3g} m/s^2 "
-                    f"(limit {ACCEL_TOL:g})", "accel_z", f_b.accel_z, ACCEL_TOL)
+                    f"(limit {tol:g})", "accel_z", f_b.accel_z, tol)
 
 
 def _converged(cond, theta, tilt, mean, y, rig, n) -> Trim:
-    if mean.periodicity > PERIODIC_TOL:
+    if mean.periodicity > rig.periodic_tol:
         raise TrimError(f"trim did not converge: the rotor is not periodic, |y(T) - y(0)| = {mean.periodicity:.3g}"
-                        f" (limit {PERIODIC_TOL:g} rad, m/s)", "periodicity", mean.periodicity, PERIODIC_TOL)
+                        f" (limit {rig.periodic_tol:g} rad, m/s)", "periodicity", mean.periodicity, rig.periodic_tol)
     return Trim(condition=cond, collective=theta, tilt=tilt, mean=mean, state=mean.states[0].copy(), rig=rig,
                 iterations=n)
 
