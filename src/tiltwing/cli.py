@@ -505,6 +505,9 @@ def parser() -> argparse.ArgumentParser:
     w.add_argument("--no-plots", action="store_true", help="do not draw the summary figures")
     w.add_argument("--quiet", action="store_true", help="no progress bar")
     w.set_defaults(fn=cmd_sweep)
+    from .cli_analysis import add_parsers  # trim, corridor, modes (issue 11); each sets its own fn
+
+    add_parsers(sub)
     return ap
 
 

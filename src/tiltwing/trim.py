@@ -149,9 +149,9 @@ def _secant(rig, y, th0, tilt, lo, hi, tol):
             return th_b, f_b, n + 2
         slope = (f_b.accel_z - f_a.accel_z) / (th_b - th_a) if th_b != th_a else float("nan")
         if not slope > 0.0:  # thrust no longer rises with collective: stall, or the wrong side of the thrust peak
-            raise TrimError(f"trim did not converge: a_z = {f_b.accel_z:.3g} m/s^2 (limit {tol:g}) and the "
-                            f"vertical force no longer rises with collective at {th_b / DEG:.2f} deg (rotor stall "
-                            "or thrust limit)", "accel_z", f_b.accel_z, tol)
+            raise TrimError(f"no trim: a_z = {f_b.accel_z:.3g} m/s^2 (limit {tol:g}) and the vertical force no "
+                            f"longer rises with collective at {th_b / DEG:.2f} deg (rotor stall, or a thrust that "
+                            "cannot hold the weight at this tilt and speed)", "accel_z", f_b.accel_z, tol)
         step = float(np.clip(-f_b.accel_z / slope, -10 * DEG, 10 * DEG))
         th_new = float(np.clip(th_b + step, lo, hi))
         if th_new == th_b:
