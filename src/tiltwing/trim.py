@@ -174,28 +174,32 @@ def _converged(cond, theta, tilt, mean, y, rig, n) -> Trim:
 
 
 def solve_level(aircraft, cond: Condition, tilt_guess: float | None = None) -> Trim:
-    """Steady level flight at cond.speed: tilt and collective for a_x = a_z = 0 (Newton, forward-difference
-    Jacobian on the tilt; the collective re-trimmed at each tilt by solve_collective)."""
+    """Steady level flight at cond.speed: tilt and collective for a_x = a_z = 0 (the secant method on the
+    tilt, the collective re-trimmed at each tilt by solve_collective, warm-started from the last)."""
     check_condition(aircraft, cond)
     rig = periodic.make_rig(aircraft, cond.omega)
     d = tilt_guess if tilt_guess is not None else _tilt_guess(aircraft, cond)
-    t = solve_collective(aircraft, cond, rig=rig, tilt=d)
+    prev = solve_collective(aircraft, cond, rig=rig, tilt=d)
+    t = solve_collective(aircraft, cond, rig=rig, y=prev.state.copy(), tilt=_other_tilt(d))
     for n in range(MAX_ITER):
         if abs(t.mean.accel_x) < ACCEL_TOL:
             t.iterations = n
             t.condition = Condition(cond.speed, cond.climb, t.tilt, cond.omega)
             return t
-        h = 0.5 * DEG
-        t2 = solve_collective(aircraft, cond, rig=rig, y=t.state.copy(), tilt=min(t.tilt + h, math.pi / 2))
-        slope = (t2.mean.accel_x - t.mean.accel_x) / (t2.tilt - t.tilt)
+        slope = (t.mean.accel_x - prev.mean.accel_x) / (t.tilt - prev.tilt)
         if slope == 0.0 or not np.isfinite(slope):
             break
         d = float(np.clip(t.tilt - t.mean.accel_x / slope, 0.0, math.pi / 2))
         if d == t.tilt:
             break
-        t = solve_collective(aircraft, cond, rig=rig, y=t2.state.copy(), tilt=d)
+        prev, t = t, solve_collective(aircraft, cond, rig=rig, y=t.state.copy(), tilt=d)
     raise TrimError(f"level-flight trim did not converge: a_x = {t.mean.accel_x:.3g} m/s^2 (limit {ACCEL_TOL:g}) "
                     f"at tilt {t.tilt / DEG:.2f} deg", "accel_x", t.mean.accel_x, ACCEL_TOL)
+
+
+def _other_tilt(d: float) -> float:
+    """The second secant point: 2 deg away, inside [0, 90] deg."""
+    return d + 2 * DEG if d + 2 * DEG <= math.pi / 2 else d - 2 * DEG
 
 
 def _tilt_guess(aircraft, cond: Condition) -> float:
