@@ -148,7 +148,9 @@ def _secant(rig, y, th0, tilt, lo, hi, tol):
         if abs(f_b.accel_z) < tol:
             return th_b, f_b, n + 2
         slope = (f_b.accel_z - f_a.accel_z) / (th_b - th_a) if th_b != th_a else float("nan")
-        if not slope > 0.0:  # thrust no longer rises with collective: stall, or the wrong side of the thrust peak
+        # thrust no longer rises with collective (stall, the wrong side of the thrust peak), or so little that
+        # the root lies beyond the whole collective range (a thrust that cannot hold the weight)
+        if not slope > 0.0 or abs(f_b.accel_z / slope) > hi - lo:
             raise TrimError(f"no trim: a_z = {f_b.accel_z:.3g} m/s^2 (limit {tol:g}) and the vertical force no "
                             f"longer rises with collective at {th_b / DEG:.2f} deg (rotor stall, or a thrust that "
                             "cannot hold the weight at this tilt and speed)", "accel_z", f_b.accel_z, tol)
