@@ -31,10 +31,10 @@ def test_corridor_points_and_reasons(aircraft, small):
 def test_level_flight_line_lies_where_the_acceleration_changes_sign(small):
     """At 100 kt the acceleration available changes sign between the helicopter mode (0 deg: the stalled
     wing's drag, a_x < 0) and 70 deg (a_x > 0); at 90 deg there is no vertical balance. The level-flight tilt
-    is interpolated between 0 and 70 deg; hover has no sign change (a_x = 0 at 0 deg only)."""
+    is interpolated between 0 and 70 deg; at 0 kt it is the hover, 0 deg."""
     line = level_flight_line(small)
     a = small.accel_x_g.sel(speed_kt=100.0).values
     assert a[0] < 0.0 < a[1] and np.isnan(a[2])
     d = float(line.level_tilt_deg.sel(speed_kt=100.0))
     assert d == pytest.approx(70.0 * a[0] / (a[0] - a[1]))
-    assert np.isnan(float(line.level_tilt_deg.sel(speed_kt=0.0)))
+    assert abs(float(line.level_tilt_deg.sel(speed_kt=0.0))) < 1e-6  # hover is level flight at 0 deg
