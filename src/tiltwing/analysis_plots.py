@@ -14,6 +14,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+ACCEL_RANGE_G = 1.0  # colour range of the corridor's a_x: the steadily accelerating flight of interest
 MARKERS = {"no vertical balance": ("x", "k"), "collective limit": ("s", "tab:purple"),
            "thrust limit": ("^", "tab:red"), "power": ("v", "tab:orange"), "flap stops": ("D", "tab:brown"),
            "wing stall": ("o", "tab:gray")}
@@ -24,9 +25,8 @@ def corridor_figure(ds, path, flight=None, title="Conversion corridor"):
     fig, ax = plt.subplots(figsize=(8, 5.5))
     V, D = np.meshgrid(ds.speed_kt.values, ds.tilt_deg.values)
     a = np.where(ds.exists.values, ds.accel_x_g.values, np.nan)
-    lim = max(0.05, float(np.nanmax(np.abs(a)))) if np.isfinite(a).any() else 1.0
-    pc = ax.pcolormesh(V, D, a, cmap="coolwarm_r", vmin=-lim, vmax=lim, shading="nearest")
-    fig.colorbar(pc, ax=ax, label="acceleration available a_x (g), with a_z = 0")
+    pc = ax.pcolormesh(V, D, a, cmap="coolwarm_r", vmin=-ACCEL_RANGE_G, vmax=ACCEL_RANGE_G, shading="nearest")
+    fig.colorbar(pc, ax=ax, label=f"acceleration available a_x (g), with a_z = 0 (clipped at +-{ACCEL_RANGE_G:g} g)")
     acc = np.where(np.isfinite(ds.accel_x_g.values), ds.accel_x_g.values, np.nan)
     if np.isfinite(acc).sum() > 3:
         cs = ax.contour(V, D, acc, levels=[0.0], colors="k", linewidths=2)

@@ -97,6 +97,18 @@ def linearize(sim, y=None, u=None, step: float = 1e-6, index=None) -> Linearizat
     return Linearization(A=A, B=B, states=tuple(names[k] for k in idx), inputs=INPUTS, index=idx)
 
 
+def linearize_record(sim, i: int, step: float = 1e-6) -> Linearization:
+    """A and B about the i-th recorded instant of a Simulation run: its state, and the inputs u its controller
+    produced there (one evaluation of assembly.rhs at the record's time)."""
+    from .assembly import rhs
+
+    y = sim.rec_y[i].copy()
+    w = make_work(sim.model, sim.layout.n_diag)
+    w.u_external[:] = sim.work.u_external
+    rhs(sim.model, w, float(sim.rec_t[i]), y)
+    return linearize(sim, y=y, u=w.u.copy(), step=step)
+
+
 def step_study(sim, y=None, u=None, steps=(1e-5, 1e-6, 1e-7)) -> dict:
     """max |A(step) - A(next step)| / max |A| for successive steps: how well the differences have converged."""
     As = [linearize(sim, y, u, s).A for s in steps]

@@ -31,7 +31,7 @@ def whirl_tower_thrust(aircraft, collective_deg: float, seconds: float = 3.0) ->
 
 def test_hover_collective_is_the_whirl_towers_for_thrust_equal_to_weight(aircraft, hover):
     """The whirl tower's steady collective for T = W, interpolated between two runs 0.5 deg apart around the
-    trimmed collective, equals the trimmed hover collective within 0.05 deg (issue 11). Measured: 0.0003 deg."""
+    trimmed collective, equals the trimmed hover collective within 0.05 deg (issue 11). Measured: 0.002 deg."""
     th = hover.collective / DEG
     T1, T2 = whirl_tower_thrust(aircraft, th - 0.25), whirl_tower_thrust(aircraft, th + 0.25)
     th_w = th - 0.25 + 0.5 * (aircraft.weight_N - T1) / (T2 - T1)
