@@ -88,7 +88,7 @@ def _reason(fields, limits) -> str:
 
 def corridor_row(aircraft, tilt_deg: float, speeds_kt, limits, omega: float):
     """One row of constant tilt, continued in speed: (n_speeds, len(FIELDS)) values and reasons."""
-    rig = periodic.make_rig(aircraft, omega, max_step=CORRIDOR_STEP_S, periodic_tol=1e-3, max_rev=30)
+    rig = periodic.make_rig(aircraft, omega, max_step=CORRIDOR_STEP_S, periodic_tol=1e-3, max_rev=20)
     vals, reasons, y = np.full((len(speeds_kt), len(FIELDS)), np.nan), [], None
     for i, v in enumerate(speeds_kt):
         cond = Condition(speed=v * KT, climb=0.0, tilt=tilt_deg * DEG, omega=omega)

@@ -163,16 +163,32 @@ def campbell(aircraft, rotor_speeds, aero: bool = False, collective_deg: float =
         if aero:
             periodic.periodic_state(rig, y, tol=1e-4, periodic_tol=1e-4)
         ds = linear_modes(rig, y, vacuum=not aero, fixed_frame=fixed_frame)
-        keep = (ds.imag_rad_s.values >= 0.0) & (ds.frequency_rad_s.values <= max_per_rev * om) & np.array([any(str(n).startswith(f) for f in families)
-                                                          for n in ds.name.values])
+        named = np.array([any(str(n).startswith(f) for f in families) for n in ds.name.values])
+        keep = (ds.imag_rad_s.values >= 0.0) & (ds.frequency_rad_s.values <= max_per_rev * om) & named
         rows.append(ds.isel(mode=np.flatnonzero(keep)))
+    return _finish(_stack(rows, np.asarray(rotor_speeds, float)), aero, fixed_frame, collective_deg)
+
+
+def _stack(rows, speeds) -> xr.Dataset:
+    """Stack per-speed mode tables of different lengths into (rotor_speed, mode), NaN-padded."""
     n = max(len(r.mode) for r in rows)
-    rows = [r.pad(mode=(0, n - len(r.mode))) if len(r.mode) < n else r for r in rows]
-    out = xr.concat(rows, dim="rotor_speed_rad_s").drop_vars("frequency_per_rev", errors="ignore")
-    out = out.assign_coords(rotor_speed_rad_s=("rotor_speed_rad_s", np.asarray(rotor_speeds, float),
-                                               {"units": "rad/s"}))
+    data = {}
+    for v in ("real_1_per_s", "imag_rad_s", "frequency_rad_s", "damping_ratio"):
+        a = np.full((len(rows), n), np.nan)
+        for i, r in enumerate(rows):
+            a[i, :len(r.mode)] = r[v].values
+        data[v] = (("rotor_speed_rad_s", "mode"), a, rows[0][v].attrs)
+    names = np.full((len(rows), n), "", dtype=object)
+    for i, r in enumerate(rows):
+        names[i, :len(r.mode)] = r["name"].values
+    data["name"] = (("rotor_speed_rad_s", "mode"), names, {"long_name": "dominant state family"})
+    out = xr.Dataset(data, coords={"rotor_speed_rad_s": ("rotor_speed_rad_s", speeds, {"units": "rad/s"})})
     out["frequency_per_rev"] = out.frequency_rad_s / out.rotor_speed_rad_s
     out.frequency_per_rev.attrs["units"] = "1/rev"
+    return out
+
+
+def _finish(out, aero, fixed_frame, collective_deg):
     out.attrs.update(frame="fixed (multiblade)" if fixed_frame else "rotating",
                      aerodynamics="on" if aero else "vacuum", collective_deg=collective_deg if aero else 0.0)
     return out
