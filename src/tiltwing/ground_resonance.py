@@ -75,7 +75,7 @@ def coleman_growth(p: ColemanRotor, omega: float) -> float:
     return float(np.linalg.eigvals(coleman_matrix(p, omega)).real.max())
 
 
-def model_growth(rig, omega: float | None = None) -> float:
+def model_growth(rig) -> float:
     """Largest real part (1/s) among the lag and fuselage-x modes of the model on its gear (a vacuum ground
     rig from ``ground_rig``) about the undeflected rotor."""
     y = periodic.flight_state(rig, 0.0, 0.0, 0.0, 0.0, 0.0)
@@ -116,8 +116,6 @@ def unstable_ranges(growth, omegas) -> list[tuple[float, float]]:
 def boundary(aircraft, dampers, omegas, use_model: bool = True) -> xr.Dataset:
     """The unstable rotor-speed interval (first one) of the reference and of the model for each lag damper
     (N m s/rad) on the grid ``omegas`` (rad/s); NaN where stable throughout."""
-    from .config import aircraft_from_dict, dump_toml  # noqa: F401  (aircraft copies with another damper)
-
     ref = np.full((len(dampers), 2), np.nan)
     mod = np.full((len(dampers), 2), np.nan)
     for i, c in enumerate(dampers):
@@ -130,19 +128,19 @@ def boundary(aircraft, dampers, omegas, use_model: bool = True) -> xr.Dataset:
             r = unstable_ranges(lambda o: model_growth(ground_rig(ac, o)), omegas)
             if r:
                 mod[i] = r[0]
-    bound = ("bound", ["lower", "upper"])
     return xr.Dataset({
         "reference_rad_s": (("lag_damper_N_m_s_per_rad", "bound"), ref,
                             {"units": "rad/s", "long_name": "Coleman-Feingold unstable rotor speeds"}),
         "model_rad_s": (("lag_damper_N_m_s_per_rad", "bound"), mod,
                         {"units": "rad/s", "long_name": "model unstable rotor speeds"}),
     }, coords={"lag_damper_N_m_s_per_rad": ("lag_damper_N_m_s_per_rad", np.asarray(dampers, float),
-                                            {"units": "N m s/rad"}), "bound": bound[1]},
+                                            {"units": "N m s/rad"}), "bound": ["lower", "upper"]},
         attrs={"lag_spring_N_m_per_rad": aircraft.rotor.lag_spring_N_m_per_rad,
                "gear_damping_x_N_s_per_m": aircraft.landing_gear.damping_x_N_s_per_m})
 
 
 def with_lag_damper(aircraft, c: float):
+    """A copy of the aircraft with lag damper c (N m s/rad)."""
     return aircraft.model_copy(update={"rotor": aircraft.rotor.model_copy(update={"lag_damper_N_m_s_per_rad": c})})
 
 

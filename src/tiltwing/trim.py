@@ -27,7 +27,6 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import periodic
-from .layout import OUT
 
 KT = 0.514444  # m/s per knot
 FT = 0.3048  # m per foot

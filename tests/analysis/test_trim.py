@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
 import pytest
 
 from tiltwing.aero.bl_constants import CD0_NACA0012
