@@ -12,7 +12,12 @@ import os
 import time
 from pathlib import Path
 
-import numpy as np
+# one BLAS thread: on the shared, oversubscribed machine a multithreaded eigenvalue solve of the 149-state A
+# took up to 1.4 s instead of 0.02 s (measured); the processes of the corridor are the parallelism here
+for _v in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_v, "1")
+
+import numpy as np  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -33,11 +38,14 @@ def linearise_instants(sim, n=10):
 
     idx = np.linspace(0, sim.n_rec - 1, n + 2).astype(int)[1:-1]
     linearize_record(sim, int(idx[0]))  # warm: kernels loaded
-    t0 = time.perf_counter()
+    t_lin = t_eig = 0.0
     for i in idx:
+        t0 = time.perf_counter()
         lin = linearize_record(sim, int(i))
+        t1 = time.perf_counter()
         np.linalg.eigvals(lin.A)
-    return time.perf_counter() - t0, [float(sim.rec_t[i]) for i in idx], lin.A.shape[0]
+        t_lin, t_eig = t_lin + t1 - t0, t_eig + time.perf_counter() - t1
+    return t_lin + t_eig, t_lin, [float(sim.rec_t[i]) for i in idx], lin.A.shape[0]
 
 
 def main():
@@ -54,7 +62,8 @@ def main():
         t0 = time.perf_counter()
         sim = flight()
         out["flight_s"] = time.perf_counter() - t0
-        out["linearise_10_instants_s"], out["instants_s"], out["n_states"] = linearise_instants(sim)
+        (out["linearise_10_instants_s"], out["linearise_10_instants_A_B_only_s"], out["instants_s"],
+         out["n_states"]) = linearise_instants(sim)
         rec = sim.records()
         a = sim.layout.addr
         path = (rec.y[:, a.qdot + a.x] / 0.514444, np.degrees(rec.y[:, a.q + a.tilt]))
@@ -74,7 +83,37 @@ def main():
     out["reasons"] = {str(r): int((ds.reason.values == r).sum()) for r in np.unique(ds.reason.values)}
     out["attrs"] = {k: (v if not isinstance(v, np.ndarray) else v.tolist()) for k, v in ds.attrs.items()}
     (ROOT / "docs" / "data" / "bench_analysis.json").write_text(json.dumps(out, indent=1, default=float))
+    write_doc_block(out)
     print(json.dumps(out, indent=1, default=float))
+
+
+BEGIN, END = "<!-- generated: bench_analysis begin -->", "<!-- generated: bench_analysis end -->"
+
+
+def write_doc_block(out):
+    """Replace the generated block of docs/stability.md with this run's numbers."""
+    r = out["reasons"]
+    lines = [
+        f"Measured on the shared {out['cores']}-core machine, load average {out['load_average_before'][0]:.1f} "
+        f"before and {out['load_average_after'][0]:.1f} after (other jobs running):",
+        "",
+        "| quantity | measured | issue 11 asks |",
+        "|---|---|---|",
+        f"| corridor, {out['corridor_points']} points, 2 processes | {out['corridor_s']:.0f} s | under 2 minutes |",
+        f"| linearisation of the 30 s flight at 10 recorded instants ({out['n_states']} free states, A, B and "
+        f"eigenvalues; one BLAS thread) | {out.get('linearise_10_instants_s', float('nan')):.2f} s, of which A and B "
+        f"{out.get('linearise_10_instants_A_B_only_s', float('nan')):.2f} s | under 10 s |",
+        "",
+        f"Of the {out['corridor_points']} points, {out['corridor_exists']} have steady flight within the rotor, "
+        f"power and flap limits and {out['corridor_inside']} of them an unstalled wing. Reasons: "
+        + ", ".join(f"{k} {v}" for k, v in sorted(r.items())) + f". Installed power "
+        f"{out['attrs']['power_available_kW']:.0f} kW (twice the trimmed hover power).",
+    ]
+    p = ROOT / "docs" / "stability.md"
+    text = p.read_text(encoding="utf-8")
+    head, rest = text.split(BEGIN, 1)
+    _, tail = rest.split(END, 1)
+    p.write_text(f"{head}{BEGIN}\n" + "\n".join(lines) + f"\n{END}{tail}", encoding="utf-8")
 
 
 if __name__ == "__main__":
