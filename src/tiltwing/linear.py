@@ -12,6 +12,8 @@ The truncation error is O(h^2) and the round-off O(eps |f| / h): ``step`` = 1e-6
 order one; ``step_study`` reports the change of A between two steps. Eigenvalues s = sigma + i omega give the
 modal frequency |s| (rad/s) and damping ratio -sigma / |s|.
 
+C and D of chosen outputs (``output_matrices``) are the same differences of the plant's outputs w.diag.
+
 Multiblade (Coleman) coordinates (Johnson, Helicopter Theory, 12.3): each group of per-blade states x_k
 (k = 0 .. n_b - 1, blade k at psi_k = psi + 2 pi k / n_b) becomes x_k = x_0 + sum_m (x_mc cos m psi_k +
 x_ms sin m psi_k) + x_d (-1)^k, i.e. x_rot = T(psi) x_mbc, and then A_mbc = T^-1 (A T - Omega dT/dpsi). For an
@@ -95,6 +97,42 @@ def linearize(sim, y=None, u=None, step: float = 1e-6, index=None) -> Linearizat
         B[:, i] = (f(y0, up) - f(y0, um)) / (2.0 * k)
     names = lay.state_names()
     return Linearization(A=A, B=B, states=tuple(names[k] for k in idx), inputs=INPUTS, index=idx)
+
+
+def output_matrices(sim, outputs, y=None, u=None, step: float = 1e-6, index=None):
+    """C and D of chosen plant outputs (names of Layout.output_names(), e.g. 'thrust', 'rotor_power'),
+    dy_out = C dx + D du, by central differences like A and B, over the same free states. Returns
+    (C (n_out, n), D (n_out, n_u), output names)."""
+    m, lay = sim.model, sim.layout
+    names = lay.output_names()
+    missing = [o for o in outputs if o not in names]
+    if missing:
+        raise KeyError(f"no output named {missing[0]!r}; the outputs are {', '.join(names)}")
+    rows = [names.index(o) for o in outputs]
+    y0 = np.array(sim.y if y is None else y, float)
+    u0 = np.zeros(len(INPUTS)) if u is None else np.asarray(u, float)
+    w = make_work(m, lay.n_diag)
+    idx = free_state_index(lay) if index is None else np.asarray(index, np.int64)
+
+    def g(y, u):
+        plant_derivatives(m, w, y, u)
+        return w.diag[rows].copy()
+
+    C = np.zeros((len(rows), len(idx)))
+    for j, k in enumerate(idx):
+        h = step * (1.0 + abs(y0[k]))
+        yp, ym = y0.copy(), y0.copy()
+        yp[k] += h
+        ym[k] -= h
+        C[:, j] = (g(yp, u0) - g(ym, u0)) / (2.0 * h)
+    D = np.zeros((len(rows), len(u0)))
+    for i in range(len(u0)):
+        k = step * (1.0 + abs(u0[i]))
+        up, um = u0.copy(), u0.copy()
+        up[i] += k
+        um[i] -= k
+        D[:, i] = (g(y0, up) - g(y0, um)) / (2.0 * k)
+    return C, D, tuple(outputs)
 
 
 def linearize_record(sim, i: int, step: float = 1e-6) -> Linearization:

@@ -83,3 +83,19 @@ def test_floquet_flap_damping_in_edgewise_flow_is_the_lock_number(aircraft):
     assert len(flap) == 2 * aircraft.rotor.blades, fl.real_1_per_s.values
     theory = -aircraft.lock_number * t.condition.omega / 16
     assert flap.mean() == pytest.approx(theory, rel=0.1)
+
+
+def test_output_matrices_of_linear_outputs(hover):
+    """C and D (linear.output_matrices) about the trimmed hover on the trim rig: the output v0 is the inflow
+    state (C = 1 there, 0 elsewhere); the hub's axial velocity V_ax = v_hub . n depends on no free state (the
+    fuselage is clamped, the hub rigid to it); no output but the multipliers depends on the inputs'
+    accelerations (D of thrust = 0, D of the shaft torque not)."""
+    from tiltwing.linear import free_state_index, output_matrices
+
+    rig = hover.rig
+    C, D, names = output_matrices(rig, ["V_ax", "v0", "thrust", "shaft_torque"], y=hover.state)
+    states = [rig.layout.state_names()[k] for k in free_state_index(rig.layout)]
+    j = states.index("induced velocity v0")
+    assert C[1, j] == pytest.approx(1.0, abs=1e-8) and np.abs(np.delete(C[1], j)).max() < 1e-8
+    assert np.abs(C[0]).max() < 1e-8
+    assert np.all(D[:3] == 0.0) and np.abs(D[3]).max() > 0.0
