@@ -65,6 +65,10 @@ def add_parsers(sub) -> None:
     m.add_argument("--floquet", action="store_true", help="Floquet exponents over one revolution")
     m.add_argument("--campbell", action="store_true", help="Campbell diagram 0.1-1.2 x nominal rotor speed")
     m.add_argument("--vacuum", action="store_true", help="Campbell diagram in vacuum")
+    m.add_argument("--ground-resonance", action="store_true",
+                   help="unstable rotor-speed band on the gear, model and Coleman-Feingold reference, for "
+                        "the lag dampers of --lag-dampers")
+    m.add_argument("--lag-dampers", type=_grid, help="lag dampers, N m s/rad (default: the aircraft's)")
     m.add_argument("--out", default="modes", help="output folder for --campbell (default: modes)")
     m.set_defaults(fn=cmd_modes)
 
@@ -132,6 +136,8 @@ def cmd_modes(args) -> int:
         ac = _aircraft(args.aircraft)
         if args.campbell:
             return _campbell(ac, args)
+        if args.ground_resonance:
+            return _ground_resonance(ac, args)
         return _modes_at_trim(ac, args)
 
     return _guarded(body)
@@ -171,4 +177,21 @@ def _campbell(ac, args) -> int:
     ds.to_netcdf(out / "campbell.nc")
     campbell_figure(ds, out / "campbell.png")
     sys.stdout.write(f"wrote {out / 'campbell.nc'} and {out / 'campbell.png'}\n")
+    return 0
+
+
+def _ground_resonance(ac, args) -> int:
+    import numpy as np
+
+    from .ground_resonance import boundary
+    from .trim import aircraft_omega
+
+    dampers = args.lag_dampers if args.lag_dampers is not None else [ac.rotor.lag_damper_N_m_s_per_rad]
+    grid = aircraft_omega(ac) * np.arange(0.1, 1.501, 0.05)
+    ds = boundary(ac, dampers, grid)
+    sys.stdout.write("lag damper (N m s/rad)   unstable rotor speeds (rad/s): model | Coleman-Feingold\n")
+    for i, c in enumerate(ds.lag_damper_N_m_s_per_rad.values):
+        m, r = ds.model_rad_s.values[i], ds.reference_rad_s.values[i]
+        band = (lambda b: "stable" if np.isnan(b[0]) else f"{b[0]:.2f}-{b[1]:.2f}")
+        sys.stdout.write(f"{c:22.1f}   {band(m):>18s} | {band(r)}\n")
     return 0

@@ -38,6 +38,9 @@ from .linear import linearize, structural_state_index, to_multiblade
 from .modes import mode_names
 
 
+GROWTH_TOL = 1e-6  # 1/s: growth below this is neutral (round-off of the finite-difference Jacobian)
+
+
 @dataclass(frozen=True)
 class ColemanRotor:
     """The Coleman-Feingold model's data (SI)."""
@@ -95,14 +98,18 @@ def ground_rig(aircraft, omega: float):
     return periodic.make_rig(aircraft, omega, vacuum=True, clamp=(), ground=True)
 
 
-def unstable_ranges(growth, omegas) -> list[tuple[float, float]]:
-    """The rotor-speed intervals where growth(omega) > 0: sign changes on the grid ``omegas``, refined by
-    Brent's method to 1e-4 rad/s; an interval open at the grid's end ends at that end."""
-    g = np.array([growth(o) for o in omegas])
+def unstable_ranges(growth, omegas, tol: float = GROWTH_TOL) -> list[tuple[float, float]]:
+    """The rotor-speed intervals where growth(omega) > tol (1/s): sign changes on the grid ``omegas``,
+    refined by Brent's method to 1e-4 rad/s; an interval open at the grid's end ends at that end. The
+    tolerance keeps undamped modes (zero lag damper: Re s = 0 to round-off) out."""
+    def f(o):
+        return growth(o) - tol
+
+    g = np.array([f(o) for o in omegas])
     out, lo = [], (omegas[0] if g[0] > 0 else None)
     for i in range(1, len(omegas)):
         if (g[i - 1] > 0) != (g[i] > 0):
-            root = brentq(growth, omegas[i - 1], omegas[i], xtol=1e-4)
+            root = brentq(f, omegas[i - 1], omegas[i], xtol=1e-4)
             if g[i] > 0:
                 lo = root
             else:

@@ -35,3 +35,12 @@ def test_campbell_and_corridor_write_dataset_and_figure(tmp_path, capsys):
     ds = xr.open_dataset(tmp_path / "c" / "corridor.nc")
     assert list(ds.reason.values[0]) == ["inside", "wing stall"]
     assert (tmp_path / "c" / "corridor.png").stat().st_size > 0
+
+
+def test_modes_ground_resonance_prints_both_bands(capsys):
+    """The packaged aircraft with a 100 N m s/rad lag damper: unstable above 46.3 rad/s (1.16 x nominal) in
+    the model and in the reference alike; with its own 2500, stable up to 1.5 x nominal."""
+    assert main(["modes", "--ground-resonance", "--lag-dampers", "100,2500"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert "46.32-60.00 | 46.32-60.00" in lines[1]
+    assert "stable | stable" in lines[2]
