@@ -26,13 +26,19 @@ FIG = ROOT / "docs" / "figures"
 
 
 def campbells(ac):
+    """The four diagrams; returns the damping-ratio range of the rotating-frame flap modes with aerodynamics."""
     speeds = 40.0 * np.linspace(0.1, 1.2, 12)
+    flap = None
     for aero in (False, True):
         for fixed in (False, True):
             sp = speeds[speeds >= 12.0] if aero else speeds
             ds = campbell(ac, sp, aero=aero, fixed_frame=fixed)
             name = f"campbell_{'aero' if aero else 'vacuum'}_{'fixed' if fixed else 'rotating'}.png"
             campbell_figure(ds, FIG / name)
+            if aero and not fixed:
+                z = ds.damping_ratio.values[ds.name.values == "flap"]
+                flap = dict(min=float(np.nanmin(z)), max=float(np.nanmax(z)), speeds=sp.tolist())
+    return flap
 
 
 def ground_resonance():
@@ -61,8 +67,7 @@ def ground_resonance():
 
 def main():
     ac = load_aircraft()
-    campbells(ac)
-    numbers = dict(ground_resonance=ground_resonance())
+    numbers = dict(flap_damping_with_aero=campbells(ac), ground_resonance=ground_resonance())
     (ROOT / "docs" / "data" / "stability_numbers.json").write_text(json.dumps(numbers, indent=1))
     print(json.dumps(numbers, indent=1))
 
