@@ -74,8 +74,9 @@ def add_parsers(sub) -> None:
 
 
 def _guarded(body):
-    """Run body(); bad input and failed trims become exit code 2 with one message."""
-    from .cli import _fail_input
+    """Run body(); bad input and failed trims become exit code 2 with one message, a bug exit code 1 with one
+    line (TILTWING_DEBUG=1 lets its traceback through)."""
+    from .cli import EXIT_INTERNAL, _debug, _fail_input, _one_line
     from .config import ConfigError
     from .trim import TrimError
 
@@ -85,6 +86,13 @@ def _guarded(body):
         return _fail_input(" ".join(str(e).split()) if isinstance(e, TrimError) else str(e))
     except FloatingPointError as e:
         return _fail_input(f"trim did not converge: {e}")
+    except (KeyboardInterrupt, SystemExit):
+        raise
+    except Exception as e:
+        if _debug():
+            raise
+        sys.stderr.write(f"tiltwing: internal error: {_one_line(e)} [set TILTWING_DEBUG=1 for the traceback]\n")
+        return EXIT_INTERNAL
 
 
 def _aircraft(path):
