@@ -17,6 +17,7 @@ SCRIPTS = [
     ("The paper's flight: warm, cold, memory", "bench_flight.py", ["--runs", "3"]),
     ("The flight against the baseline commit, side by side", "bench_baseline.py", ["--runs", "5"]),
     ("Flight sweeps on 2 Dask workers against the series", "bench_sweep.py", []),
+    ("Conversion corridor and linearisation of the flight (docs/stability.md)", "bench_analysis.py", []),
 ]
 
 if __name__ == "__main__":
