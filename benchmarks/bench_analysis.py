@@ -4,6 +4,9 @@ recorded instants. Writes docs/figures/corridor.png, docs/data/corridor.nc and d
 (the numbers docs/stability.md quotes), with the machine's load average.
 
     PYTHONPATH=src .venv/bin/python benchmarks/bench_analysis.py [--workers 2] [--no-flight]
+
+Run it as its own process for the eigenvalue timing: the one-BLAS-thread setting below only acts before numpy
+is first imported (under run_all.py an earlier benchmark has imported it).
 """
 
 import argparse
