@@ -54,7 +54,8 @@ def add_parsers(sub) -> None:
     c.add_argument("--tilts-deg", type=_grid, help="tilt grid, deg (default 0:90:10)")
     c.add_argument("--speeds-kt", type=_grid, help="speed grid, kt (default 0:220:20)")
     c.add_argument("--power-kw", type=_number, help="installed power, kW (default: twice the hover power)")
-    c.add_argument("--workers", type=int, help="processes (default: the cores)")
+    c.add_argument("--workers", type=int, help="processes of the local Dask cluster (default: the cores)")
+    c.add_argument("--scheduler", help="address of a Dask scheduler to run the rows on (default: a local cluster)")
     c.add_argument("--out", default="corridor", help="output folder (default: corridor)")
     c.set_defaults(fn=cmd_corridor)
     m = sub.add_parser("modes", help="eigenmodes about a trim, Floquet exponents, Campbell diagram")
@@ -123,10 +124,24 @@ def cmd_corridor(args) -> int:
     def body():
         from .analysis_plots import corridor_figure
         from .corridor import corridor
+        from .trim import TrimError
 
         ac = _aircraft(args.aircraft)
-        ds = corridor(ac, tilts_deg=args.tilts_deg, speeds_kt=args.speeds_kt, power_available_kW=args.power_kw,
-                      workers=args.workers)
+        client = None
+        if args.scheduler:
+            from distributed import Client
+
+            try:
+                client = Client(args.scheduler, timeout="30s")
+            except (OSError, TimeoutError) as e:
+                raise TrimError(f"--scheduler {args.scheduler}: no Dask scheduler answered there ({e})",
+                                "scheduler") from None
+        try:
+            ds = corridor(ac, tilts_deg=args.tilts_deg, speeds_kt=args.speeds_kt, power_available_kW=args.power_kw,
+                          workers=args.workers, client=client)
+        finally:
+            if client is not None:
+                client.close()
         out = Path(args.out)
         out.mkdir(parents=True, exist_ok=True)
         ds.to_netcdf(out / "corridor.nc")

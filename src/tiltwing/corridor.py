@@ -17,14 +17,14 @@ and some lift, and this model has no rotor slipstream over the wing, which in th
 wing unstalled through the conversion), so it is drawn as a boundary inside the region ("inside" excludes it). The chart is the one drawn for the
 CL-84 and XC-142 (tilt against speed, the wing-stall boundary on the low-speed side and the power boundary on
 the high-speed side; e.g. McCormick, Aerodynamics of V/STOL Flight, 1967,
-ch. 7). Rows of constant tilt are continued in speed from the last point, and run side by side in processes.
+ch. 7). Rows of constant tilt are continued in speed from the last point, and run side by side on Dask (the
+sweep engine's local cluster of processes, or a client the caller gives).
 Units: SI inside; the dataset in kt, deg, kW, g (labelled).
 """
 
 from __future__ import annotations
 
 import os
-from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
 import xarray as xr
@@ -111,10 +111,11 @@ def corridor_limits(aircraft, power_available_kW: float) -> dict:
 
 
 def corridor(aircraft=None, tilts_deg=None, speeds_kt=None, power_available_kW: float | None = None,
-             workers: int | None = None, rotor_speed_rad_s: float | None = None) -> xr.Dataset:
+             workers: int | None = None, rotor_speed_rad_s: float | None = None, client=None) -> xr.Dataset:
     """The corridor dataset over tilts_deg x speeds_kt (defaults: 0-90 deg by 10, 0-220 kt by 20).
     power_available_kW: the installed power (default: twice the trimmed hover power, an assumption the
-    dataset records). workers: processes (default: the cores)."""
+    dataset records). workers: processes of the local Dask cluster (default: the cores); client: a
+    distributed.Client to run the rows on instead (a cluster's scheduler)."""
     from .config import load_aircraft
 
     aircraft = aircraft or load_aircraft()
@@ -132,17 +133,27 @@ def corridor(aircraft=None, tilts_deg=None, speeds_kt=None, power_available_kW: 
         hover = solve_collective(aircraft, Condition(omega=omega))
         power_available_kW = 2.0 * hover.mean.diag[OUT.rotor_power] / 1e3
     limits = corridor_limits(aircraft, power_available_kW)
-    rows = _run_rows(aircraft, tilts, speeds, limits, omega, workers)
+    rows = _run_rows(aircraft, tilts, speeds, limits, omega, workers, client)
     return _dataset(tilts, speeds, rows, limits)
 
 
-def _run_rows(aircraft, tilts, speeds, limits, omega, workers):
-    workers = workers or os.cpu_count() or 1
-    if workers <= 1 or len(tilts) == 1:
-        return [corridor_row(aircraft, d, speeds, limits, omega) for d in tilts]
-    with ProcessPoolExecutor(max_workers=min(workers, len(tilts))) as pool:
-        futures = [pool.submit(corridor_row, aircraft, d, speeds, limits, omega) for d in tilts]
-        return [f.result() for f in futures]
+def _run_rows(aircraft, tilts, speeds, limits, omega, workers, client=None):
+    """The rows, one task each (a row is continued in speed, so it is the unit of work): on the caller's Dask
+    client, else on the sweep engine's local cluster (sweep/engine.py) of ``workers`` processes; in this
+    process when one worker (or one row) is asked for."""
+    args = (speeds, limits, omega)
+    if client is not None:
+        return client.gather(client.map(corridor_row, [aircraft] * len(tilts), list(tilts),
+                                        *[[a] * len(tilts) for a in args], pure=False))
+    workers = min(workers or os.cpu_count() or 1, len(tilts))
+    if workers <= 1:
+        return [corridor_row(aircraft, d, *args) for d in tilts]
+    from distributed import Client
+
+    from .sweep.engine import local_cluster
+
+    with local_cluster(workers) as cluster, Client(cluster) as own:
+        return _run_rows(aircraft, tilts, speeds, limits, omega, workers, client=own)
 
 
 UNITS = dict(collective_deg="deg", CT_over_sigma="1", power_kW="kW", wing_alpha_deg="deg", flap_max_deg="deg",

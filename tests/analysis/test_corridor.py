@@ -38,3 +38,12 @@ def test_level_flight_line_lies_where_the_acceleration_changes_sign(small):
     d = float(line.level_tilt_deg.sel(speed_kt=100.0))
     assert d == pytest.approx(70.0 * a[0] / (a[0] - a[1]))
     assert abs(float(line.level_tilt_deg.sel(speed_kt=0.0))) < 1e-6  # hover is level flight at 0 deg
+
+
+def test_rows_on_the_dask_cluster_equal_the_rows_in_process(aircraft, small):
+    """The same rows run on the sweep engine's local Dask cluster (two worker processes) give the same numbers
+    as in this process: the cases are independent, the order of the rows is kept."""
+    ds = corridor(aircraft, tilts_deg=[0.0, 70.0], speeds_kt=[0.0, 100.0], power_available_kW=800.0, workers=2)
+    ref = small.sel(tilt_deg=[0.0, 70.0])
+    np.testing.assert_allclose(ds.collective_deg.values, ref.collective_deg.values, rtol=1e-12, equal_nan=True)
+    assert (ds.reason.values == ref.reason.values).all()
