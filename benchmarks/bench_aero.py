@@ -26,7 +26,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "src"))
 
 from tiltwing.aero import (  # noqa: E402
-    DEFAULT_SECTION_OPTIONS, BladeKinematics, BladeLoads, RotorSections, airfoil_model, blade_element_loads,
+    DEFAULT_SECTION_OPTIONS, BladeAir, BladeKinematics, BladeLoads, RotorSections, airfoil_model, blade_element_loads,
     gauss_points, naca0012,
 )
 
@@ -67,7 +67,7 @@ def setup():
         p_cm[b] = r_cm * er
         w_blade[b] = [0.0, 0.0, Omega]
         v_cm[b] = np.cross(w_blade[b], p_cm[b])
-    v_air = np.array([0.0, 0.0, -10.0])
+    v_air = BladeAir(np.tile([0.0, 0.0, -10.0], (nb, 1)), np.zeros((nb, 3)))
     x = np.full((nb, npt, 4), 0.01)
     xdot = np.zeros_like(x)
     F = np.zeros((nb, 3))

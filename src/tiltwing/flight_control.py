@@ -5,7 +5,8 @@ Apart from the plant (plant.py), as a Drake system with its own state (the speed
 fuselage forces) and writes u (layout.INPUTS) and its own outputs (thrust command, limits, schedules).
 
     references(sch, t)                  -> References: tilt delta(t), azimuth psi(t), altitude y_c(t), phase
-    controller_output(m, w, t, y, r)    u = (collective, tilt, rotor) accelerations (rad/s^2) into w.u
+    controller_output(m, w, t, y, r)    u = (collective, tilt, rotor) accelerations (rad/s^2) and the
+                                        scenario's cyclic (rad) into w.u
     controller_rates(m, w, y)           d/dt of the controller's states into w.ydot
 
 Collective modes (Control.mode):
@@ -36,6 +37,7 @@ from .control.command_filter import speed_command_rate
 from .control.guidance import thrust_command
 from .control.schedules import altitude_command_double_s, ramp_two_rate, spin_up_azimuth
 from .layout import IN, OUT
+from .plant import mean_pitch
 
 MODE_FLIGHT, MODE_FIXED, MODE_SCHEDULED, MODE_EXTERNAL = 0, 1, 2, 3
 PHASES = ("ground", "climb", "hover", "conversion", "cruise")
@@ -48,11 +50,12 @@ Schedule = namedtuple("Schedule", [
 ])
 Control = namedtuple("Control", [
     "mode", "thrust_law", "collective_law", "speed_filter_omega", "speed_filter_zeta", "U_target", "a_max",
-    "slave_rate", "theta_ground", "theta_fixed", "schedule", "hold_omega",
+    "slave_rate", "theta_ground", "theta_fixed", "schedule", "hold_omega", "cyclic_c", "cyclic_s",
 ])
 """mode (MODE_*); control.ThrustLaw; control.CollectiveLaw; the speed-command filter (rad/s, 1, m/s, m/s^2);
 slave_rate (1/s) of the speed command until the speed law's blend starts (thrust_law.delta_a); ground and fixed collectives (rad); the
-collective schedule ((n, 2): s, rad); hold_omega (rad/s) of the hold law."""
+collective schedule ((n, 2): s, rad); hold_omega (rad/s) of the hold law; the scenario's swashplate cyclic
+theta1c, theta1s (rad), passed to the plant's cyclic inputs."""
 
 References = namedtuple("References", ["tilt", "tilt_rate", "tilt_acc", "azimuth", "rotor_speed", "rotor_acc",
                                        "yc", "yc_rate", "yc_acc", "phase"])
@@ -121,10 +124,19 @@ def thrust_demand(m, w, y, r):
 
 
 @njit(cache=True, _nrt=False)
+def collective_pitch(m, y):
+    """(theta0, theta0_dot) (rad, rad/s): blade 0's pitch, or the mean over the blades with a cyclic drive."""
+    a = m.addr
+    if m.rotor.cyclic_omega <= 0.0:
+        return y[a.q + a.pitch[0]], y[a.qdot + a.pitch[0]]
+    return mean_pitch(a, y)
+
+
+@njit(cache=True, _nrt=False)
 def collective_demand(m, w, t, y, r, CT_cmd):
     """(theta0_ddot [rad/s^2], limit flag) of the collective mode."""
     a, c, g = m.addr, m.control, w.diag
-    theta0, theta0_d = y[a.q + a.pitch[0]], y[a.qdot + a.pitch[0]]
+    theta0, theta0_d = collective_pitch(m, y)
     if c.mode == MODE_FLIGHT and r.phase >= 1:
         return collective_accel(theta0, theta0_d, g[OUT.CT], CT_cmd, g[OUT.mu], y[a.qdot + a.azimuth],
                                 c.collective_law)
@@ -151,6 +163,8 @@ def controller_output(m, w, t, y, r):
         w.u[IN.collective], flag = collective_demand(m, w, t, y, r, CT_cmd)
         w.u[IN.tilt] = r.tilt_acc
         w.u[IN.rotor] = r.rotor_acc
+        w.u[IN.cyclic_c] = m.control.cyclic_c
+        w.u[IN.cyclic_s] = m.control.cyclic_s
     g[OUT.coll_limit] = flag
     g[OUT.theta0_ddot] = w.u[IN.collective]
     g[OUT.delta_sched] = r.tilt

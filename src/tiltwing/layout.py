@@ -7,17 +7,20 @@ namedtuple of ints and int arrays, the compiled face of the layout), Python read
 
 State vector (blocks in this order, offsets from the declared sizes):
 
-    y = [ q (n_q) | qdot (n_q) | aero (n_b n_p 4) | inflow (1) | control (2) ]
+    y = [ q (n_q) | qdot (n_q) | aero (n_b n_p 4) | inflow (1 or 3) | control (2) ]
 
     q, qdot   joint coordinates and rates, in the tree's body order (names: x, z, delta, psi, beta_k,
               theta_k, zeta_k); units m, rad and m/s, rad/s
     aero      Beddoes-Leishman section states of blade k, Gauss point j, state s at aero + 4 (k n_p + j) + s
               (dimensionless angles; aero/section.py)
-    inflow    uniform induced velocity v0 (m/s; inflow/pitt_peters.py)
+    inflow    uniform induced velocity v0 (m/s; inflow/pitt_peters.py), or the three Pitt-Peters states
+              v0, v1c, v1s (m/s, shaft axes; inflow/three_state.py)
     control   speed command U_c (m/s) and its rate U_c_dot (m/s^2) (control/command_filter.py)
 
 Plant inputs u (INPUTS): the accelerations of the driving constraints, rad/s^2 --
-``collective`` drives every blade's pitch theta_k, ``tilt`` the wing tilt delta, ``rotor`` the azimuth psi.
+``collective`` drives every blade's pitch theta_k, ``tilt`` the wing tilt delta, ``rotor`` the azimuth psi --
+and the swashplate cyclic angles ``cyclic_c``, ``cyclic_s`` (rad: theta_k = theta0 + theta1c cos psi_k +
+theta1s sin psi_k, tracked by the pitch drive on top of the collective acceleration; plant.cyclic_pitch_drive).
 A coordinate is free, clamped (a rig holds it: zero acceleration) or driven by one input (``Addresses.drive``).
 
 Outputs (OUTPUTS): the diagnostics of one evaluation, in ``Work.diag``; then the pitch-link moment of each
@@ -36,14 +39,16 @@ BLOCK_DOC = {
     "qdot": ("their rates", "m/s, rad/s"),
     "aero": ("Beddoes-Leishman section states, blade-major: blade k, point j, state s at aero + 4 (n_p k + j) + s; "
              "s = xi1, xi2 (dimensionless angles), x3 (rad s), eta4 (rad)", "see aerodynamics.md"),
-    "inflow": ("uniform induced velocity v0, positive along -n (the hover downwash)", "m/s"),
+    "inflow": ("uniform induced velocity v0, positive along -n (the hover downwash); with the three-state "
+               "model then v1c, v1s (shaft axes: v = v0 + (r/R)(v1c cos psi + v1s sin psi))", "m/s"),
     "control": ("speed command U_c, then its rate U_c_dot", "m/s, m/s^2"),
 }
 
-INPUTS = ("collective", "tilt", "rotor")
+INPUTS = ("collective", "tilt", "rotor", "cyclic_c", "cyclic_s")
 Inputs = namedtuple("Inputs", INPUTS)
 IN = Inputs(*range(len(INPUTS)))
-"""Input addresses: IN.collective, IN.tilt, IN.rotor."""
+"""Input addresses: IN.collective, IN.tilt, IN.rotor (rad/s^2), IN.cyclic_c, IN.cyclic_s (rad)."""
+INPUT_UNITS = ("rad/s^2", "rad/s^2", "rad/s^2", "rad", "rad")
 
 DRIVE_FREE, DRIVE_CLAMPED = -1, -2
 """``Addresses.drive`` of a free coordinate and of one a rig clamps; >= 0 is the input that drives it."""
@@ -51,8 +56,10 @@ DRIVE_FREE, DRIVE_CLAMPED = -1, -2
 OUTPUTS = (
     # rotor
     "thrust", "CT", "v0", "mu", "V_ax", "V_ip", "rotor_Fx", "rotor_Fz", "rotor_H",
+    "v1c", "v1s", "wake_skew", "wake_azimuth", "hub_Mc", "hub_Ls",
     # airframe and gear
     "wing_lift", "wing_drag", "wing_alpha", "wing_V", "wing_Fx", "wing_Fz", "fus_Fx", "fus_Fz",
+    "wing_alpha_slip", "wing_V_slip", "wing_immersed", "slip_velocity",
     "gear_Fx", "gear_Fz",
     # drives (Lagrange multipliers)
     "tilt_torque", "shaft_torque", "rotor_power",
@@ -70,7 +77,7 @@ PITCH_LINK_OUT = N_OUT
 #: declared state counts of the modules (aero: per section point; inflow: per rotor; control: the flight
 #: controller's speed-command filter)
 AERO_STATES_PER_POINT = 4
-INFLOW_STATES = 1
+INFLOW_STATES = (1, 3)  # the uniform model, the three-state model
 CONTROL_STATES = 2
 
 Addresses = namedtuple(
@@ -78,7 +85,8 @@ Addresses = namedtuple(
     ["fuselage", "wing", "hub", "blade",  # bodies (blade: (n_b,) int64)
      "x", "z", "tilt", "azimuth", "flap", "pitch", "lag",  # coordinates (flap, pitch, lag: (n_b,) int64)
      "drive", "driven",  # (n_q,) int64: input per coordinate (DRIVE_*); 1 where driven or clamped
-     "q", "qdot", "aero", "inflow", "control", "n_y"],  # state block offsets and size
+     "q", "qdot", "aero", "inflow", "control", "n_y",  # state block offsets and size
+     "n_inflow"],  # inflow states: 1 (uniform) or 3 (three-state Pitt-Peters)
 )
 
 
@@ -93,22 +101,26 @@ class Layout:
     clamped: tuple = ()
     section_radii: np.ndarray = field(default=None, compare=False)  #: Gauss point radii (m): the section axis
     static_z: float = 0.0  #: z of the fuselage at rest on the gear (m): the origin of the altitude output
+    n_inflow: int = 1  #: inflow states (1 or 3)
     blocks: dict = field(default_factory=dict, compare=False)
     addr: Addresses = field(default=None, compare=False)
 
     @classmethod
     def build(cls, bodies, coordinates, n_blades: int, n_points: int, clamped=(), section_radii=None,
-              static_z: float = 0.0) -> "Layout":
+              static_z: float = 0.0, n_inflow: int = 1) -> "Layout":
+        if n_inflow not in INFLOW_STATES:
+            raise ValueError(f"n_inflow = {n_inflow}: the inflow models have {INFLOW_STATES} states")
         bodies, coordinates = tuple(bodies), tuple(coordinates)
         nq = len(coordinates)
-        sizes = dict(q=nq, qdot=nq, aero=AERO_STATES_PER_POINT * n_blades * n_points, inflow=INFLOW_STATES,
+        sizes = dict(q=nq, qdot=nq, aero=AERO_STATES_PER_POINT * n_blades * n_points, inflow=n_inflow,
                      control=CONTROL_STATES)
         blocks, start = {}, 0
         for name, n in sizes.items():
             blocks[name] = slice(start, start + n)
             start += n
         radii = np.zeros(n_points) if section_radii is None else np.asarray(section_radii, float)
-        lay = cls(bodies, coordinates, n_blades, n_points, tuple(clamped), radii, float(static_z), blocks)
+        lay = cls(bodies, coordinates, n_blades, n_points, tuple(clamped), radii, float(static_z), int(n_inflow),
+                  blocks)
         object.__setattr__(lay, "addr", lay._addresses(start))
         return lay
 
@@ -161,7 +173,7 @@ class Layout:
             pitch=self.blade_coordinates("theta"), lag=self.blade_coordinates("zeta"),
             drive=drive, driven=(drive != DRIVE_FREE).astype(np.int64),
             q=b["q"].start, qdot=b["qdot"].start, aero=b["aero"].start, inflow=b["inflow"].start,
-            control=b["control"].start, n_y=n_y)
+            control=b["control"].start, n_y=n_y, n_inflow=self.n_inflow)
 
     def state_names(self) -> list[str]:
         """A readable name for every component of y."""
@@ -169,7 +181,10 @@ class Layout:
         for k in range(self.n_blades):
             for j in range(self.n_points):
                 names += [f"aero state {s} of blade {k} at point {j}" for s in range(AERO_STATES_PER_POINT)]
-        names += ["induced velocity v0", "speed command U_c", "speed command rate U_c_dot"]
+        names += ["induced velocity v0"]
+        if self.n_inflow == 3:
+            names += ["induced velocity cosine harmonic v1c", "induced velocity sine harmonic v1s"]
+        names += ["speed command U_c", "speed command rate U_c_dot"]
         return names
 
     def output_names(self) -> list[str]:
@@ -196,7 +211,9 @@ def layout_markdown(layout: Layout, coordinate_doc: dict) -> str:
     lines += ["", "| input | drives | unit |", "|---|---|---|"]
     for i, name in enumerate(INPUTS):
         driven = [c for c, d in zip(layout.coordinates, layout.addr.drive) if d == i]
-        lines.append(f"| `{name}` | {', '.join(f'`{c}`' for c in driven)} | rad/s^2 |")
+        if name.startswith("cyclic"):
+            driven = [c for c in layout.coordinates if c.startswith("theta")]
+        lines.append(f"| `{name}` | {', '.join(f'`{c}`' for c in driven)} | {INPUT_UNITS[i]} |")
     return "\n".join(lines) + "\n"
 
 

@@ -32,6 +32,8 @@ SPEED_FILTER_OMEGA, SPEED_FILTER_ZETA = 2.0, 1.0  # rad/s, 1: the cruise speed-c
 T_MIN_OVER_WEIGHT = 1.5  # the thrust command may go down to -1.5 weight (braking the climb)
 T_BAND_OVER_T_MAX = 0.05  # soft band of the thrust limits
 GEAR_FADE_M = 0.005  # m: brake fade-out over the last 5 mm of gear extension
+CYCLIC_OMEGA = 60.0  # rad/s: the cyclic pitch tracking law (plant.cyclic_pitch_drive), 1.5 x the rotor speed
+INFLOW_STATE_COUNT = {"uniform": 1, "three_state": 3}
 COLLECTIVE_MODES = {"controller": MODE_FLIGHT, "fixed": MODE_FIXED, "scheduled": MODE_SCHEDULED,
                     "external": MODE_EXTERNAL}
 
@@ -49,7 +51,9 @@ def build_model(ac: Aircraft, sc: Scenario, order: str = "by_blade", collective:
     check_compatible(ac, sc)
     tree = tiltwing_tree(mass_geometry(ac), order)
     layout = _layout(tree, ac, sc)
-    rotor = rotor_group(ac)
+    mode = collective or sc.rig.collective
+    cyclic_on = mode == "external" or sc.rig.theta1c_deg != 0.0 or sc.rig.theta1s_deg != 0.0
+    rotor = rotor_group(ac, CYCLIC_OMEGA if cyclic_on else 0.0)
     m = Model(addr=layout.addr, tree=tree.compile(), air=air_group(ac, sc), rotor=rotor, wing=wing_group(ac),
               fuselage=Fuselage(f_x=ac.fuselage.flat_plate_area_x_m2, f_z=ac.fuselage.flat_plate_area_z_m2),
               structure=structure_group(ac), gear=gear_group(ac), schedule=schedule_group(sc),
@@ -66,7 +70,8 @@ def _layout(tree, ac: Aircraft, sc: Scenario) -> Layout:
     clamped = ("x", "z", "delta") if sc.rig.mode == "whirl_tower" else ()
     radii, _ = gauss_points(ac.rotor.root_cutout_m, ac.rotor.radius_m, ac.rotor.gauss_points)
     return Layout.build(tree.body_names, tree.coordinate_names, ac.rotor.blades, ac.rotor.gauss_points,
-                        clamped=clamped, section_radii=radii, static_z=static_deflection_m(ac, sc))
+                        clamped=clamped, section_radii=radii, static_z=static_deflection_m(ac, sc),
+                        n_inflow=INFLOW_STATE_COUNT[ac.rotor.inflow])
 
 
 def air_group(ac: Aircraft, sc: Scenario) -> Air:
@@ -75,7 +80,7 @@ def air_group(ac: Aircraft, sc: Scenario) -> Air:
                wind=np.array(effective_wind_m_s(ac, sc), float), vacuum=bool(sc.rig.vacuum))
 
 
-def rotor_group(ac: Aircraft) -> Rotor:
+def rotor_group(ac: Aircraft, cyclic_omega: float = 0.0) -> Rotor:
     r = ac.rotor
     radii, weights = gauss_points(r.root_cutout_m, r.radius_m, r.gauss_points)
     pos = np.zeros((r.gauss_points, 3))
@@ -86,13 +91,15 @@ def rotor_group(ac: Aircraft) -> Rotor:
     opts = SectionOptions(tc_factor=r.bl_time_constant_factor, fade_speed=r.low_speed_fade_m_s,
                           blend_lo=r.blend_start_deg * DEG, blend_hi=r.blend_end_deg * DEG)
     return Rotor(radius=r.radius_m, solidity=r.solidity, lift_slope=lift_slope(airfoil), sections=sections,
-                 airfoil=airfoil, section_options=opts, apparent_mass=apparent_mass(r.apparent_mass))
+                 airfoil=airfoil, section_options=opts, apparent_mass=apparent_mass(r.apparent_mass),
+                 cm_radius=ac.blade_cm_radius_m, cyclic_omega=float(cyclic_omega))
 
 
 def wing_group(ac: Aircraft) -> Wing:
     w = ac.wing
     return Wing(ac=np.array(w.aero_centre_offset_m, float), area=w.area_m2, chord=w.chord_m,
-                airfoil=airfoil_model(load_airfoil(w.airfoil)))
+                airfoil=airfoil_model(load_airfoil(w.airfoil)), slipstream=bool(w.slipstream), span=w.span_m,
+                rotor_station=w.rotor_station_m, slip_distance=ac.slipstream_distance_m)
 
 
 def structure_group(ac: Aircraft) -> Structure:
@@ -141,7 +148,8 @@ def control_group(ac: Aircraft, sc: Scenario, rotor: Rotor, collective: str | No
                    speed_filter_zeta=SPEED_FILTER_ZETA, U_target=sc.cruise.speed_m_s,
                    a_max=sc.cruise.max_acceleration_m_s2, slave_rate=SLAVE_RATE,
                    theta_ground=ctl.ground_collective_deg * DEG, theta_fixed=theta_fixed,
-                   schedule=sched if len(sched) else np.zeros((1, 2)), hold_omega=HOLD_OMEGA)
+                   schedule=sched if len(sched) else np.zeros((1, 2)), hold_omega=HOLD_OMEGA,
+                   cyclic_c=rig.theta1c_rad, cyclic_s=rig.theta1s_rad)
 
 
 def static_deflection_m(ac: Aircraft, sc: Scenario) -> float:
@@ -171,6 +179,12 @@ def initial_state(m: Model, layout: Layout, ac: Aircraft, sc: Scenario) -> np.nd
     q[a.flap], q[a.lag], q[a.pitch] = flap, lag, initial_collective(m)
     if m.schedule.rotor_held:
         qd[a.azimuth] = m.schedule.omega_f
+    # the cyclic reference of plant.cyclic_pitch_drive at psi = 0 (the blades start on it)
+    psi_k = 2.0 * np.pi * np.arange(layout.n_blades) / layout.n_blades
+    t1c, t1s = m.control.cyclic_c, m.control.cyclic_s
+    if t1c != 0.0 or t1s != 0.0:
+        q[a.pitch] += t1c * np.cos(psi_k) + t1s * np.sin(psi_k)
+        qd[a.pitch] += qd[a.azimuth] * (-t1c * np.sin(psi_k) + t1s * np.cos(psi_k))
     elif rig.mode == "free":
         droop = m.structure.beta_droop - blade_weight_moment(ac) / m.structure.k_stop
         q[a.flap] = np.where(flap == 0.0, droop, flap)

@@ -10,15 +10,20 @@ Each stage below is one step of the evaluation; every stage is a short compiled 
 
  1. kinematics: forward kinematics, Bdot qdot, Mhat (multibody/kernels.py; Nikravesh 1988 ch. 7-8 as used
     by AIAA 92-0487 section 2);
- 2. rotor: air at the disk v_air = wind - v0 n (uniform inflow along the shaft n), blade-element loads at
-    each blade's CM (aero/blade_element.py), thrust T = sum_k F_k . n, hub flow V_ax = v_hub . n and
-    V_ip = |v_hub - V_ax n| (v_hub relative to the air);
- 3. airframe: wing at its aerodynamic centre (aero/wing.py) with chord c = wing +z, normal n = wing -x, and
-    the fuselage flat plate (aero/fuselage.py) at its CM;
+ 2. rotor: air along each blade wind - v(r, psi_k) n, v = v0 (uniform inflow along the shaft n) or
+    v0 + (r/R)(v1c cos psi_k + v1s sin psi_k) (three-state inflow, psi_k from the blade's radial axis on the
+    disk axes e_0 = wing -x, e_90 = n x e_0), blade-element loads at each blade's CM (aero/blade_element.py),
+    thrust T = sum_k F_k . n, the hub moments M_c, L_s of the thrust distribution, hub flow V_ax = v_hub . n,
+    V_ip = |v_hub - V_ax n| (v_hub relative to the air) and the azimuth of its downstream direction;
+ 3. airframe: wing at its aerodynamic centre (aero/wing.py) with chord c = wing +z, normal n = wing -x, in two
+    parts when the slipstream is on: the immersed fraction f of the span (aero/slipstream.py) in the flight's
+    wind plus the slipstream velocity -v_s n, the rest in the flight's wind; the fuselage flat plate
+    (aero/fuselage.py) at its CM;
  4. structure: lag dampers and springs, flap stops, landing gear (structure.py), as joint forces;
- 5. generalized forces Lhat with gravity (multibody/kernels.py) and the inflow rate dv0/dt
-    (inflow/pitt_peters.py);
- 6. driven solve: Mhat qddot = Lhat + E_D lambda with qddot_D from u (layout.Addresses.drive).
+ 5. generalized forces Lhat with gravity (multibody/kernels.py) and the inflow rates (inflow/pitt_peters.py,
+    uniform; inflow/three_state.py, forced by T, M_c, L_s);
+ 6. driven solve: Mhat qddot = Lhat + E_D lambda with qddot_D from u (layout.Addresses.drive); the pitch of
+    blade k follows the collective acceleration plus the cyclic tracking law (cyclic_pitch_drive).
 
 Units: SI (m, s, kg, rad, N, N m).
 """
@@ -32,10 +37,12 @@ from numba import njit
 
 from .aero.blade_element import blade_element_loads
 from .aero.fuselage import fuselage_drag
+from .aero.slipstream import immersed_fraction, slipstream_velocity
 from .aero.wing import wing_loads
 from .control.collective import advance_ratio, thrust_coefficient
 from .inflow.pitt_peters import inflow_rate
-from .layout import AERO_STATES_PER_POINT as NS, OUT, PITCH_LINK_OUT
+from .inflow.three_state import three_state_rate
+from .layout import AERO_STATES_PER_POINT as NS, IN, OUT, PITCH_LINK_OUT
 from .multibody import kernels as mb
 from .structure import flap_stop_moment, gear_forces, lag_damper_moment
 
@@ -44,11 +51,15 @@ Air = namedtuple("Air", ["rho", "a_sound", "gravity", "wind", "vacuum"])
 """density (kg/m^3), speed of sound (m/s), gravity vector (3,) and wind (3,) (m/s^2, m/s, inertial);
 vacuum: no aerodynamic loads at all (a rig)."""
 Rotor = namedtuple("Rotor", ["radius", "solidity", "lift_slope", "sections", "airfoil", "section_options",
-                             "apparent_mass"])
+                             "apparent_mass", "cm_radius", "cyclic_omega"])
 """radius R (m), solidity, lift-curve slope (1/rad), aero.RotorSections, aero.Airfoil, aero.SectionOptions,
-Pitt-Peters apparent-mass factor M11 (inflow)."""
-Wing = namedtuple("Wing", ["ac", "area", "chord", "airfoil"])
-"""aerodynamic centre from the pivot in the wing frame (3,) (m), area (m^2), chord (m), aero.Airfoil."""
+Pitt-Peters apparent-mass factor M11 (inflow), blade CM radius (m), natural frequency of the cyclic pitch
+tracking law (rad/s; 0: no cyclic, every blade follows the collective alone, the paper's pitch drive)."""
+Wing = namedtuple("Wing", ["ac", "area", "chord", "airfoil", "slipstream", "span", "rotor_station",
+                           "slip_distance"])
+"""aerodynamic centre from the pivot in the wing frame (3,) (m), area (m^2), chord (m), aero.Airfoil; the
+slipstream on the wing (bool), span (m), spanwise station of the rotor (m), distance along the shaft from the
+disk to the aerodynamic centre (m)."""
 Fuselage = namedtuple("Fuselage", ["f_x", "f_z"])
 """flat-plate areas along X and Z (m^2)."""
 Structure = namedtuple("Structure", ["c_lag", "k_lag", "beta_droop", "beta_up", "k_stop", "c_stop"])
@@ -76,45 +87,125 @@ def kinematics(m, w, y):
 
 
 @njit(cache=True, _nrt=False)
-def rotor_loads(m, w, y, xadot):
-    """Stage 2: blade loads applied at the blade CMs; thrust, hub flow and rotor forces into w.diag."""
-    a, d, g = m.addr, w.tree_data, w.diag
-    nb, npts = len(a.blade), m.rotor.sections.weight.shape[0]
-    n = d.u[a.hub]  # shaft axis
-    v0 = y[a.inflow]
+def disk_axes(m, w):
+    """The shaft n and the disk's non-rotating azimuth axes into w.disk rows 0-2: e_0 (psi = 0: the wing's -x,
+    aft in helicopter mode) and e_90 = n x e_0 (psi = 90 deg, the advancing side in forward flight)."""
+    d, e = w.tree_data, w.disk
+    n, Rw = d.u[m.addr.hub], d.R[m.addr.wing]
     for c in range(3):
-        w.v_air[c] = m.air.wind[c] - v0 * n[c]
+        e[0, c] = n[c]
+        e[1, c] = -Rw[c, 0]
+    e[2, 0] = n[1] * e[1, 2] - n[2] * e[1, 1]
+    e[2, 1] = n[2] * e[1, 0] - n[0] * e[1, 2]
+    e[2, 2] = n[0] * e[1, 1] - n[1] * e[1, 0]
+
+
+@njit(cache=True, _nrt=False)
+def blade_air(m, w, y):
+    """The air along each blade into w.air: wind - v(r, psi_k) n with v = v0 + (r/R)(v1c cos psi_k + v1s sin
+    psi_k) (inflow/three_state.py); the uniform model has v1c = v1s = 0 and dv = 0."""
+    a, d, e = m.addr, w.tree_data, w.disk
+    v0 = y[a.inflow]
+    v1c = y[a.inflow + 1] if a.n_inflow == 3 else 0.0
+    v1s = y[a.inflow + 2] if a.n_inflow == 3 else 0.0
+    for k in range(len(a.blade)):
+        slope = 0.0
+        if a.n_inflow == 3:  # the blade's azimuth from its radial axis projected on the disk
+            R = d.R[a.blade[k]]
+            cx = R[0, 0] * e[1, 0] + R[1, 0] * e[1, 1] + R[2, 0] * e[1, 2]
+            sx = R[0, 0] * e[2, 0] + R[1, 0] * e[2, 1] + R[2, 0] * e[2, 2]
+            h = math.sqrt(cx * cx + sx * sx)
+            if h > 0.0:
+                slope = (v1c * cx + v1s * sx) / (h * m.rotor.radius)
+        vk = v0 + slope * m.rotor.cm_radius
+        for c in range(3):
+            w.air.v[k, c] = m.air.wind[c] - vk * e[0, c]
+            w.air.dv[k, c] = -slope * e[0, c]
+
+
+@njit(cache=True, _nrt=False)
+def hub_flow(m, w):
+    """(V_ax, V_ip, cos psi_w, sin psi_w): the hub velocity relative to the air along n and in the disk plane
+    (m/s), and the azimuth psi_w of the in-plane flow's downstream direction (psi_w = 0 without in-plane flow)."""
+    a, d, e = m.addr, w.tree_data, w.disk
+    vh0 = d.v_o[a.hub, 0] - m.air.wind[0]
+    vh1 = d.v_o[a.hub, 1] - m.air.wind[1]
+    vh2 = d.v_o[a.hub, 2] - m.air.wind[2]
+    V_ax = vh0 * e[0, 0] + vh1 * e[0, 1] + vh2 * e[0, 2]
+    ip0, ip1, ip2 = vh0 - V_ax * e[0, 0], vh1 - V_ax * e[0, 1], vh2 - V_ax * e[0, 2]
+    V_ip = math.sqrt(ip0 * ip0 + ip1 * ip1 + ip2 * ip2)
+    if V_ip <= 1e-9:
+        return V_ax, V_ip, 1.0, 0.0
+    # the air moves along -ip relative to the hub: downstream
+    cw = -(ip0 * e[1, 0] + ip1 * e[1, 1] + ip2 * e[1, 2]) / V_ip
+    sw = -(ip0 * e[2, 0] + ip1 * e[2, 1] + ip2 * e[2, 2]) / V_ip
+    return V_ax, V_ip, cw, sw
+
+
+@njit(cache=True, _nrt=False)
+def thrust_moments(m, w):
+    """(M_c, L_s) (N m): the first moments of the thrust distribution, sum dT r cos psi and sum dT r sin psi,
+    from the aerodynamic moment about the hub M_h = sum_k M_k + (c_k - o_hub) x F_k: M_c = -M_h . e_90,
+    L_s = M_h . e_0 (a thrust dT at r e_r gives r e_r x n dT)."""
+    a, d, e = m.addr, w.tree_data, w.disk
+    F, M = w.blade_loads.F, w.blade_loads.M
+    h0 = h1 = h2 = 0.0
+    o = d.o[a.hub]
+    for k in range(len(a.blade)):
+        b = a.blade[k]
+        r0, r1, r2 = d.c[b, 0] - o[0], d.c[b, 1] - o[1], d.c[b, 2] - o[2]
+        h0 += M[k, 0] + r1 * F[k, 2] - r2 * F[k, 1]
+        h1 += M[k, 1] + r2 * F[k, 0] - r0 * F[k, 2]
+        h2 += M[k, 2] + r0 * F[k, 1] - r1 * F[k, 0]
+    return -(h0 * e[2, 0] + h1 * e[2, 1] + h2 * e[2, 2]), h0 * e[1, 0] + h1 * e[1, 1] + h2 * e[1, 2]
+
+
+@njit(cache=True, _nrt=False)
+def apply_blade_loads(m, w, y, xadot):
+    """Blade-element loads at the blade CMs into the applied loads; returns (thrust, rotor Fx, rotor Fz) (N)."""
+    a, d = m.addr, w.tree_data
+    nb, npts = len(a.blade), m.rotor.sections.weight.shape[0]
+    n = d.u[a.hub]
+    for k in range(nb):
+        b = a.blade[k]
+        for c in range(3):
+            w.blades.v[k, c] = d.v_c[b, c]
+            w.blades.w[k, c] = d.omega[b, c]
+            for e in range(3):
+                w.blades.R[k, c, e] = d.R[b, c, e]
+    xa = y[a.aero:a.aero + NS * nb * npts].reshape((nb, npts, NS))
+    blade_element_loads(w.blades, w.air, m.rotor.sections, m.rotor.airfoil, m.rotor.section_options,
+                        m.air.rho, m.air.a_sound, xa, xadot.reshape((nb, npts, NS)), w.blade_loads)
+    F = w.blade_loads.F
     thrust = rFx = rFz = 0.0
+    for k in range(nb):
+        b = a.blade[k]
+        for c in range(3):
+            w.f_app[b, c] += F[k, c]
+            w.n_app[b, c] += w.blade_loads.M[k, c]
+        thrust += F[k, 0] * n[0] + F[k, 1] * n[1] + F[k, 2] * n[2]
+        rFx += F[k, 0]
+        rFz += F[k, 2]
+    return thrust, rFx, rFz
+
+
+@njit(cache=True, _nrt=False)
+def rotor_loads(m, w, y, xadot):
+    """Stage 2: blade loads applied at the blade CMs; thrust, hub moments, hub flow and rotor forces into
+    w.diag."""
+    a, g = m.addr, w.diag
+    disk_axes(m, w)
+    blade_air(m, w, y)
+    thrust = rFx = rFz = M_c = L_s = 0.0
     if m.air.vacuum:
         for i in range(xadot.shape[0]):
             xadot[i] = 0.0
     else:
-        for k in range(nb):
-            b = a.blade[k]
-            for c in range(3):
-                w.blades.v[k, c] = d.v_c[b, c]
-                w.blades.w[k, c] = d.omega[b, c]
-                for e in range(3):
-                    w.blades.R[k, c, e] = d.R[b, c, e]
-        xa = y[a.aero:a.aero + NS * nb * npts].reshape((nb, npts, NS))
-        blade_element_loads(w.blades, w.v_air, m.rotor.sections, m.rotor.airfoil, m.rotor.section_options,
-                            m.air.rho, m.air.a_sound, xa, xadot.reshape((nb, npts, NS)), w.blade_loads)
-        F = w.blade_loads.F
-        for k in range(nb):
-            b = a.blade[k]
-            for c in range(3):
-                w.f_app[b, c] += F[k, c]
-                w.n_app[b, c] += w.blade_loads.M[k, c]
-            thrust += F[k, 0] * n[0] + F[k, 1] * n[1] + F[k, 2] * n[2]
-            rFx += F[k, 0]
-            rFz += F[k, 2]
-    vh0 = d.v_o[a.hub, 0] - m.air.wind[0]
-    vh1 = d.v_o[a.hub, 1] - m.air.wind[1]
-    vh2 = d.v_o[a.hub, 2] - m.air.wind[2]
-    V_ax = vh0 * n[0] + vh1 * n[1] + vh2 * n[2]
-    ip0, ip1, ip2 = vh0 - V_ax * n[0], vh1 - V_ax * n[1], vh2 - V_ax * n[2]
-    V_ip = math.sqrt(ip0 * ip0 + ip1 * ip1 + ip2 * ip2)
+        thrust, rFx, rFz = apply_blade_loads(m, w, y, xadot)
+        M_c, L_s = thrust_moments(m, w)
+    V_ax, V_ip, cw, sw = hub_flow(m, w)
     Omega = y[a.qdot + a.azimuth]
+    v0 = y[a.inflow]
     g[OUT.thrust] = thrust
     g[OUT.CT] = thrust_coefficient(thrust, m.air.rho, m.rotor.radius, Omega)
     g[OUT.mu] = advance_ratio(V_ip, Omega, m.rotor.radius)
@@ -124,31 +215,81 @@ def rotor_loads(m, w, y, xadot):
     g[OUT.rotor_Fx] = rFx
     g[OUT.rotor_Fz] = rFz
     g[OUT.rotor_H] = math.sqrt(max(0.0, rFx * rFx + rFz * rFz - thrust * thrust))
+    g[OUT.v1c] = y[a.inflow + 1] if a.n_inflow == 3 else 0.0
+    g[OUT.v1s] = y[a.inflow + 2] if a.n_inflow == 3 else 0.0
+    g[OUT.wake_skew] = math.atan2(V_ip, abs(V_ax + v0))
+    g[OUT.wake_azimuth] = math.atan2(sw, cw)
+    g[OUT.hub_Mc] = M_c
+    g[OUT.hub_Ls] = L_s
 
 
 @njit(cache=True, _nrt=False)
-def wing_stage(m, w):
-    """Stage 3a: wing loads at the aerodynamic centre, applied to the wing body; lift, drag, alpha into diag."""
-    a, d, g = m.addr, w.tree_data, w.diag
-    i = a.wing
+def wing_point_flow(m, w, W, r):
+    """The flight's relative wind at the wing's aerodynamic centre into W (3,) (m/s, world) and the lever r (3,)
+    from the wing CM to the aerodynamic centre (m): W = wind - (v_cm + omega x r)."""
+    d, i = w.tree_data, m.addr.wing
     Rw, ac = d.R[i], m.wing.ac
-    W, c_hat, n_hat, Fw, Mw, r = w.tmp[0], w.tmp[1], w.tmp[2], w.tmp[3], w.tmp[4], w.tmp[5]
-    for c in range(3):  # r: from the wing CM to the aerodynamic centre
+    for c in range(3):
         r[c] = d.o[i, c] + Rw[c, 0] * ac[0] + Rw[c, 1] * ac[1] + Rw[c, 2] * ac[2] - d.c[i, c]
     om = d.omega[i]
     W[0] = m.air.wind[0] - (d.v_c[i, 0] + om[1] * r[2] - om[2] * r[1])
     W[1] = m.air.wind[1] - (d.v_c[i, 1] + om[2] * r[0] - om[0] * r[2])
     W[2] = m.air.wind[2] - (d.v_c[i, 2] + om[0] * r[1] - om[1] * r[0])
+
+
+@njit(cache=True, _nrt=False)
+def slipstream_flow(m, w, W, W_slip):
+    """The immersed part's flow W_slip = W - v_s n (m/s, world); returns (immersed fraction f, v_s (m/s))
+    (aero/slipstream.py). f = 0 and W_slip = W when the slipstream is off."""
+    g, n = w.diag, w.tree_data.u[m.addr.hub]
+    f = v_s = 0.0
+    if m.wing.slipstream:
+        v_s, R_s = slipstream_velocity(g[OUT.v0], g[OUT.V_ax], m.wing.slip_distance, m.rotor.radius)
+        if v_s > 0.0:
+            f = immersed_fraction(R_s, m.wing.rotor_station, m.wing.span)
+    for c in range(3):
+        W_slip[c] = W[c] - v_s * n[c]
+    return f, v_s
+
+
+@njit(cache=True, _nrt=False)
+def wing_stage(m, w):
+    """Stage 3a: wing loads at the aerodynamic centre, the free part in the flight's wind and the immersed part
+    in the slipstream (f = 0: the paper's wing), applied to the wing body; lift, drag, alpha into diag."""
+    a, d, g = m.addr, w.tree_data, w.diag
+    i = a.wing
+    Rw = d.R[i]
+    W, c_hat, n_hat, Fw, Mw, r = w.tmp[0], w.tmp[1], w.tmp[2], w.tmp[3], w.tmp[4], w.tmp[5]
+    W_s, F_s, M_s = w.tmp[6], w.tmp[7], w.tmp[8]
+    wing_point_flow(m, w, W, r)
     # chord toward the leading edge = wing +z (up in hover); normal = wing -x (lift up in cruise)
     for c in range(3):
         c_hat[c] = Rw[c, 2]
         n_hat[c] = -Rw[c, 0]
-    alpha, _, _, _ = wing_loads(c_hat, n_hat, W, m.air.rho, m.wing.area, m.wing.chord, m.wing.airfoil, Fw, Mw)
+    f, v_s = slipstream_flow(m, w, W, W_s)
+    S, ch, af, rho = m.wing.area, m.wing.chord, m.wing.airfoil, m.air.rho
+    alpha, _, _, _ = wing_loads(c_hat, n_hat, W, rho, S * (1.0 - f) if f > 0.0 else S, ch, af, Fw, Mw)
+    alpha_s, V_s = alpha, 0.0
+    if f > 0.0:
+        alpha_s, V_s, _, _ = wing_loads(c_hat, n_hat, W_s, rho, S * f, ch, af, F_s, M_s)
+        for c in range(3):
+            Fw[c] += F_s[c]
+            Mw[c] += M_s[c]
     for c in range(3):
         w.f_app[i, c] += Fw[c]
     w.n_app[i, 0] += Mw[0] + r[1] * Fw[2] - r[2] * Fw[1]
     w.n_app[i, 1] += Mw[1] + r[2] * Fw[0] - r[0] * Fw[2]
     w.n_app[i, 2] += Mw[2] + r[0] * Fw[1] - r[1] * Fw[0]
+    wing_outputs(g, W, Fw, alpha)
+    g[OUT.wing_alpha_slip] = alpha_s
+    g[OUT.wing_V_slip] = V_s
+    g[OUT.wing_immersed] = f
+    g[OUT.slip_velocity] = v_s
+
+
+@njit(cache=True, _nrt=False)
+def wing_outputs(g, W, Fw, alpha):
+    """Lift and drag of the wing's total force relative to the flight's wind W, alpha, V, forces into g."""
     V = math.sqrt(W[0] * W[0] + W[1] * W[1] + W[2] * W[2])
     lift = drag = 0.0
     if V > 1e-9:
@@ -207,15 +348,30 @@ def plant_loads(m, w, y):
     g = w.diag
     if m.air.vacuum:
         for o in (OUT.wing_lift, OUT.wing_drag, OUT.wing_alpha, OUT.wing_V, OUT.wing_Fx, OUT.wing_Fz,
-                  OUT.fus_Fx, OUT.fus_Fz):
+                  OUT.fus_Fx, OUT.fus_Fz, OUT.wing_alpha_slip, OUT.wing_V_slip, OUT.wing_immersed,
+                  OUT.slip_velocity):
             g[o] = 0.0
     else:
         wing_stage(m, w)
         fuselage_stage(m, w)
     structure_stage(m, w, y)
     mb.generalized_forces(m.tree, w.tree_data, w.f_app, w.n_app, m.air.gravity, w.q_joint)
+    inflow_rates(m, w, y)
+
+
+@njit(cache=True, _nrt=False)
+def inflow_rates(m, w, y):
+    """Stage 5b: d/dt of the inflow states (uniform: v0; three-state: v0, v1c, v1s), zero in vacuum."""
+    a, g = m.addr, w.diag
+    ni = a.n_inflow
     if m.air.vacuum:
-        w.ydot[a.inflow] = 0.0
+        for i in range(ni):
+            w.ydot[a.inflow + i] = 0.0
+    elif ni == 3:
+        psi_w = g[OUT.wake_azimuth]
+        three_state_rate(y[a.inflow:a.inflow + 3], g[OUT.thrust], g[OUT.hub_Mc], g[OUT.hub_Ls], g[OUT.V_ax],
+                         g[OUT.V_ip], math.cos(psi_w), math.sin(psi_w), m.air.rho, m.rotor.radius,
+                         m.rotor.apparent_mass, w.ydot[a.inflow:a.inflow + 3])
     else:
         w.ydot[a.inflow] = inflow_rate(y[a.inflow], g[OUT.thrust], g[OUT.V_ax], g[OUT.V_ip], m.air.rho,
                                        m.rotor.radius, m.rotor.apparent_mass)
@@ -229,6 +385,7 @@ def plant_accelerations(m, w, y, u):
     for i in range(nq):
         j = a.drive[i]
         w.gamma[i] = u[j] if j >= 0 else 0.0  # free: ignored; clamped: held at rest
+    cyclic_pitch_drive(m, w, y, u)
     mb.driven_solve(w.tree_data, a.driven, w.gamma, w.qddot, w.lam)
     for i in range(nq):
         w.ydot[a.q + i] = y[a.qdot + i]
@@ -242,6 +399,43 @@ def plant_accelerations(m, w, y, u):
 
 
 @njit(cache=True, _nrt=False)
+def mean_pitch(a, y):
+    """(mean pitch, its rate) over the blades (rad, rad/s): the collective theta0 with a cyclic."""
+    nb = len(a.pitch)
+    th = thd = 0.0
+    for k in range(nb):
+        th += y[a.q + a.pitch[k]] / nb
+        thd += y[a.qdot + a.pitch[k]] / nb
+    return th, thd
+
+
+@njit(cache=True, _nrt=False)
+def cyclic_pitch_drive(m, w, y, u):
+    """The swashplate's cyclic on top of the collective: theta_k = mean pitch + theta1c cos psi_k + theta1s sin
+    psi_k, psi_k = psi + 2 pi k / n_b, tracked with the reference's acceleration fed forward,
+
+        theta_k'' = u_collective + c_k'' - w_n^2 e_k - 2 w_n e_k',   e_k = theta_k - mean_j theta_j - c_k
+
+    (c_k the cyclic reference; u_cyclic_c, u_cyclic_s held constant). The c_k and e_k sum to zero over the
+    blades (n_b >= 2), so the mean pitch follows u_collective exactly. Off when m.rotor.cyclic_omega = 0."""
+    a = m.addr
+    wn = m.rotor.cyclic_omega
+    if wn <= 0.0:
+        return
+    nb = len(a.pitch)
+    psi, Om, Om_d = y[a.q + a.azimuth], y[a.qdot + a.azimuth], u[IN.rotor]
+    t1c, t1s = u[IN.cyclic_c], u[IN.cyclic_s]
+    mean, mean_d = mean_pitch(a, y)
+    for k in range(nb):
+        pk = psi + 2.0 * math.pi * k / nb
+        ck, sk = math.cos(pk), math.sin(pk)
+        ref, slope = t1c * ck + t1s * sk, -t1c * sk + t1s * ck  # c_k and dc_k/dpsi
+        e = y[a.q + a.pitch[k]] - mean - ref
+        ed = y[a.qdot + a.pitch[k]] - mean_d - Om * slope
+        w.gamma[a.pitch[k]] += -Om * Om * ref + Om_d * slope - wn * wn * e - 2.0 * wn * ed
+
+
+@njit(cache=True, _nrt=False)
 def plant_derivatives(m, w, y, u):
     """dx/dt = f(x, u) of the plant into w.ydot (the controller's block of w.ydot is left untouched)."""
     plant_loads(m, w, y)
@@ -249,4 +443,5 @@ def plant_derivatives(m, w, y, u):
 
 
 __all__ = ["Air", "Rotor", "Wing", "Fuselage", "Structure", "Gear", "kinematics", "rotor_loads", "wing_stage",
-           "fuselage_stage", "structure_stage", "plant_loads", "plant_accelerations", "plant_derivatives"]
+           "fuselage_stage", "structure_stage", "plant_loads", "inflow_rates", "plant_accelerations",
+           "mean_pitch", "cyclic_pitch_drive", "plant_derivatives"]

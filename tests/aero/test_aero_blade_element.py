@@ -7,11 +7,17 @@ import pytest
 from scipy.integrate import quad
 
 from tiltwing.aero import (
-    DEFAULT_SECTION_OPTIONS as OPTS, BladeKinematics, BladeLoads, RotorSections, airfoil_model, blade_element_loads,
+    DEFAULT_SECTION_OPTIONS as OPTS, BladeAir, BladeKinematics, BladeLoads, RotorSections, airfoil_model, blade_element_loads,
     gauss_points, section_loads, section_state_coefficients,
 )
 
 D = math.pi / 180
+
+
+def uniform_air(v, nb):
+    """The same air velocity along every blade (uniform inflow)."""
+    return BladeAir(np.tile(np.asarray(v, float), (nb, 1)), np.zeros((nb, 3)))
+
 RHO, A, CHORD = 1.225, 340.3, 0.4
 
 
@@ -83,7 +89,7 @@ def test_blade_integral_matches_scipy_quad(table):
         x[0, j] = _section_world(r[j], R, w, p_cm, v_cm, table)[2]
     xdot = np.zeros_like(x)
     F, Mo, sec = np.zeros((1, 3)), np.zeros((1, 3)), np.zeros((1, 8, 8))
-    blade_element_loads(BladeKinematics(R[None], v_cm[None], w[None]), V_AIR, RotorSections(CHORD, pt_r, twist, wt),
+    blade_element_loads(BladeKinematics(R[None], v_cm[None], w[None]), uniform_air(V_AIR, 1), RotorSections(CHORD, pt_r, twist, wt),
                         airfoil_model(table), OPTS, RHO, A, x, xdot, BladeLoads(F, Mo, sec))
     # independent quadrature of the same section law (adaptive, tight).  The case keeps every section attached
     # (0 < alpha < 9 deg), above the fade speed (V > 18 m/s) and below M = 0.3 (tip 88 m/s), where the Mach
@@ -134,7 +140,7 @@ def test_hover_signs_thrust_up_torque_against_rotation(table):
             section_state_coefficients(-Wv @ c, Wv @ ns, 0.0, CHORD, A, airfoil, OPTS, lam, g)
             x[b, j] = -g / lam
     xdot, F, Mo, sec = np.zeros_like(x), np.zeros((nb, 3)), np.zeros((nb, 3)), np.zeros((nb, 8, 8))
-    blade_element_loads(BladeKinematics(Rb, vc, wb), np.array([0, 0, -5.0]), RotorSections(CHORD, pt_r, twist, wt),
+    blade_element_loads(BladeKinematics(Rb, vc, wb), uniform_air([0, 0, -5.0], nb), RotorSections(CHORD, pt_r, twist, wt),
                         airfoil, OPTS, RHO, A, x, xdot, BladeLoads(F, Mo, sec))
     T = F[:, 2]
     assert np.all(T > 0) and np.allclose(T, T[0], rtol=1e-12)  # axisymmetric: every blade the same thrust

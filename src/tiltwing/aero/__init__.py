@@ -7,7 +7,7 @@ airfoil:       Airfoil, airfoil_model, load_airfoil, check_airfoil, fit_bl_const
                AirfoilTableError, PACKAGED_AIRFOILS
 bl_constants:  bl_table, make_bl_table, bl_at_mach, DEFAULT_TIME_CONSTANT_FACTOR, C_NA0_NACA0012
 section:       section_loads, section_state_coefficients, effective_angle, SectionOptions
-blade_element: gauss_points, blade_element_loads, RotorSections, BladeKinematics, BladeLoads
+blade_element: gauss_points, blade_element_loads, RotorSections, BladeKinematics, BladeAir, BladeLoads
 wing:          wing_loads
 fuselage:      fuselage_drag
 driver:        run_section, run_section_uv, harmonic_pitch, SectionHistory, HarmonicPitch
@@ -21,7 +21,7 @@ from .airfoil import (
     lift_slope, load_airfoil,
 )
 from .bl_constants import C_NA0_NACA0012, DEFAULT_TIME_CONSTANT_FACTOR, bl_at_mach, bl_table, make_bl_table
-from .blade_element import BladeKinematics, BladeLoads, RotorSections, blade_element_loads, gauss_points
+from .blade_element import BladeAir, BladeKinematics, BladeLoads, RotorSections, blade_element_loads, gauss_points
 from .driver import HarmonicPitch, SectionHistory, harmonic_pitch, run_section, run_section_uv
 from .fuselage import fuselage_drag
 from .section import (

@@ -7,7 +7,10 @@ angular velocity w (world), and Gauss point j at r_j (blade frame, from the CM, 
 chord) with twist tw_j and weight w_j (m):
 
     v_j   = v + w x (R r_j)                               point velocity (world)
-    W_j   = v_air - v_j,  W_b = R^T W_j                   relative air velocity, blade frame
+    a_j   = air.v + air.dv r_j1                           air velocity at the point (world): linear along the
+                                                          blade (a non-uniform inflow, e.g. three-state
+                                                          Pitt-Peters: v0 + (r/R)(v1c cos psi + v1s sin psi))
+    W_j   = a_j - v_j,  W_b = R^T W_j                     relative air velocity, blade frame
     c_j   = (0, cos tw, sin tw),  n_j = (0, -sin tw, cos tw)   section chord (toward the LE) and normal axes,
                                                           blade frame (the blade frame turned by tw about e1)
     U_T   = -W_b . c_j,  U_P = W_b . n_j,  pitch rate = w . e1   (spanwise flow dropped)
@@ -21,6 +24,8 @@ precomputed per call; the twist's cosine and sine are evaluated in place.
 
 Arguments (namedtuples of C-contiguous float64 arrays and floats):
     kin      = BladeKinematics(R (nb,3,3) blade frame -> world, v (nb,3) CM velocity m/s, w (nb,3) rad/s; world)
+    air      = BladeAir(v (nb,3) air velocity at the radius of each blade's CM, m/s; dv (nb,3) its change per
+                        metre outboard along the blade, 1/s; world). Uniform inflow: dv = 0.
     sections = RotorSections(chord m (float), r (n,3) m from the blade CM in the blade frame, twist (n,) rad,
                              weight (n,) m)
     airfoil  = tiltwing.aero.airfoil.Airfoil (Beddoes-Leishman constants + static table), opts = SectionOptions
@@ -46,13 +51,16 @@ import numpy as np
 
 from .section import section_loads
 
-__all__ = ["gauss_points", "blade_element_loads", "RotorSections", "BladeKinematics", "BladeLoads"]
+__all__ = ["gauss_points", "blade_element_loads", "RotorSections", "BladeKinematics", "BladeAir", "BladeLoads"]
 
 RotorSections = namedtuple("RotorSections", ["chord", "r", "twist", "weight"])
 """The blade's aerodynamic sections: chord (m, float), r (n,3) m from the blade CM in the blade frame, twist (n,)
 rad, weight (n,) m (Gauss weights)."""
 BladeKinematics = namedtuple("BladeKinematics", ["R", "v", "w"])
 """Rigid-blade motion, world: R (nb,3,3) blade frame -> world, v (nb,3) CM velocity m/s, w (nb,3) rad/s."""
+BladeAir = namedtuple("BladeAir", ["v", "dv"])
+"""Air velocity along each blade, world: v (nb,3) at the blade CM's radius (m/s), dv (nb,3) per metre outboard
+(1/s); the air at a point r_j1 outboard of the CM is v + dv r_j1."""
 BladeLoads = namedtuple("BladeLoads", ["F", "M", "sec"])
 """Outputs: F (nb,3) N and M (nb,3) N m about each blade CM (world), sec (nb,n,8) per-section values."""
 
@@ -68,7 +76,7 @@ def gauss_points(r_root: float, r_tip: float, n: int = 8) -> tuple[np.ndarray, n
 
 
 @numba.njit(cache=True, _nrt=False)
-def blade_element_loads(kin, v_air, sections, airfoil, opts, rho, a_sound, x, xdot, loads):
+def blade_element_loads(kin, air, sections, airfoil, opts, rho, a_sound, x, xdot, loads):
     """Force loads.F (nb,3) [N] and couple about each blade CM loads.M (nb,3) [N m], world; writes xdot and
     loads.sec (module docstring)."""
     R_blades = kin.R
@@ -98,12 +106,14 @@ def blade_element_loads(kin, v_air, sections, airfoil, opts, rho, a_sound, x, xd
         wz = w_blade[b, 2]
         # pitch rate: angular velocity along e1 (world e1 = column 0 of R)
         pitch_rate = wx * R00 + wy * R10 + wz * R20
-        # relative air at the CM, blade frame
-        Wx = v_air[0] - v_cm[b, 0]
-        Wy = v_air[1] - v_cm[b, 1]
-        Wz = v_air[2] - v_cm[b, 2]
+        # relative air at the CM, blade frame, and the air's change per metre outboard (blade frame)
+        Wx = air.v[b, 0] - v_cm[b, 0]
+        Wy = air.v[b, 1] - v_cm[b, 1]
+        Wz = air.v[b, 2] - v_cm[b, 2]
         W2 = R01 * Wx + R11 * Wy + R21 * Wz
         W3 = R02 * Wx + R12 * Wy + R22 * Wz
+        D2 = R01 * air.dv[b, 0] + R11 * air.dv[b, 1] + R21 * air.dv[b, 2]
+        D3 = R02 * air.dv[b, 0] + R12 * air.dv[b, 1] + R22 * air.dv[b, 2]
         # angular velocity in the blade frame: v_j = v + w x (R r) = R (R^T v + w_b x r)
         wb1 = pitch_rate
         wb2 = R01 * wx + R11 * wy + R21 * wz
@@ -118,9 +128,9 @@ def blade_element_loads(kin, v_air, sections, airfoil, opts, rho, a_sound, x, xd
             r1 = pt_r[j, 0]
             r2 = pt_r[j, 1]
             r3 = pt_r[j, 2]
-            # W_b at the point = W_b(CM) - w_b x r (the spanwise component 1 is dropped: theory.md 3.2)
-            Wp2 = W2 - (wb3 * r1 - wb1 * r3)
-            Wp3 = W3 - (wb1 * r2 - wb2 * r1)
+            # W_b at the point = W_b(CM) + D r1 - w_b x r (the spanwise component 1 is dropped: theory.md 3.2)
+            Wp2 = W2 + D2 * r1 - (wb3 * r1 - wb1 * r3)
+            Wp3 = W3 + D3 * r1 - (wb1 * r2 - wb2 * r1)
             ct = math.cos(pt_twist[j])
             st = math.sin(pt_twist[j])
             # chord c = (0, ct, st), normal n = (0, -st, ct) in the blade frame

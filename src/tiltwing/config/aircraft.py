@@ -24,6 +24,7 @@ from ._common import (
     DEG,
     EACH_WIND,
     G0,
+    Bool,
     MAX_AREA_M2,
     MAX_DAMPING,
     MAX_DENSITY_KG_M3,
@@ -158,6 +159,11 @@ class Wing(ConfigModel):
                              check="packaged name or existing file")
     tilt_min_deg: Float = F(-10.0, "lowest wing tilt the joint allows (0 = helicopter mode)", "deg", ge=-90, le=0)
     tilt_max_deg: Float = F(100.0, "highest wing tilt the joint allows (90 = airplane mode)", "deg", gt=0, le=180)
+    slipstream: Bool = F(False, "the rotor's slipstream on the wing (momentum theory, docs/aerodynamics.md); "
+                         "false: the wing sees the flight speed only (the paper's model)")
+    rotor_station_m: Float = F(0.0, "spanwise station of the rotor hub on the wing, from mid-span (sets the "
+                               "immersed fraction of the span with the slipstream radius)", "m",
+                               check="within +-span_m / 2")
 
     tilt_min_rad = si("tilt_min_deg", DEG, "rad")
     tilt_max_rad = si("tilt_max_deg", DEG, "rad")
@@ -172,6 +178,9 @@ class Wing(ConfigModel):
         if abs(self.area_m2 - self.span_m * self.chord_m) > 0.01 * self.area_m2:
             raise fail(("area_m2", self.area_m2,
                         f"span_m x chord_m = {self.span_m * self.chord_m:.6g} m^2 within 1 % (rectangular wing)"))
+        if abs(self.rotor_station_m) > 0.5 * self.span_m:
+            raise fail(("rotor_station_m", self.rotor_station_m,
+                        f"within +-span_m / 2 = +-{0.5 * self.span_m:g} m (the rotor sits on the wing)"))
         return self
 
 
@@ -225,6 +234,9 @@ class Rotor(ConfigModel):
                                           "N m s/rad", ge=0, **_DAMPING, check="<= I_beta / solver.step_s")
     apparent_mass: Literal["peters", "corrected"] = F("peters", "Pitt-Peters apparent mass M11: 'peters' = "
                                                       "8/(3 pi), 'corrected' = 128/(75 pi)")
+    inflow: Literal["uniform", "three_state"] = F("uniform", "inflow model: 'uniform' Pitt-Peters (the paper's), "
+                                                  "or 'three_state' Pitt-Peters (v0, v1c, v1s with the wake-skew "
+                                                  "coupling; docs/inflow.md)")
     bl_time_constant_factor: Float = F(0.75, "factor on K_a T_I and K_q T_I of the Leishman-Nguyen impulsive "
                                        "states (0.75 as in OpenFAST; 1.0 = the paper's form)", gt=0, le=2)
     low_speed_fade_m_s: Float = F(1.0, "section speed below which the aerodynamic loads fade smoothly to zero",
@@ -405,6 +417,11 @@ class Aircraft(ConfigModel):
             link_inertia=b.link_inertia_kg_m2, blade_mass=b.mass_kg, blade_cm_radius=self.blade_cm_radius_m,
             blade_inertia=tuple(self.blade_inertia_kg_m2),
         )
+
+    @property
+    def slipstream_distance_m(self) -> float:
+        """Distance along the shaft from the rotor disk to the wing's aerodynamic centre, m (wing frame z)."""
+        return self.hub.distance_from_pivot_m - self.wing.aero_centre_offset_m[2]
 
     @cached_property
     def _hinges(self) -> HingeMoments:

@@ -225,6 +225,11 @@ class Controller(ConfigModel):
         return self
 
 
+#: largest cyclic pitch, deg: twice a helicopter swashplate's travel (about 10-15 deg)
+MAX_CYCLIC_DEG = 30.0
+WHY_CYCLIC = "MAX_CYCLIC_DEG: twice a swashplate's travel"
+
+
 class Rig(ConfigModel):
     """Test rig and overrides: free flight or whirl tower, vacuum, how collective and rotor speed are set."""
 
@@ -249,11 +254,18 @@ class Rig(ConfigModel):
                                    "deg", check="empty or one per blade, in (-90, 90)")
     controller_enabled: Bool = F(True, "run the flight controller (off: collective stays at the ground setting "
                                  "unless collective is 'fixed' or 'scheduled')")
+    theta1c_deg: Float = F(0.0, "swashplate cyclic: theta = theta0 + theta1c cos psi + theta1s sin psi (psi = 0 "
+                           "blade aft); lateral cosine term", "deg", ge=-MAX_CYCLIC_DEG, le=MAX_CYCLIC_DEG,
+                           why=WHY_CYCLIC, why_min=WHY_CYCLIC)
+    theta1s_deg: Float = F(0.0, "swashplate cyclic: longitudinal sine term (negative tilts the disk forward)", "deg",
+                           ge=-MAX_CYCLIC_DEG, le=MAX_CYCLIC_DEG, why=WHY_CYCLIC, why_min=WHY_CYCLIC)
 
     fixed_collective_rad = si("fixed_collective_deg", DEG, "rad")
     collective_schedule_rad = si("collective_schedule", DEG, "[s, rad]")
     initial_flap_rad = si("initial_flap_deg", DEG, "rad")
     initial_lag_rad = si("initial_lag_deg", DEG, "rad")
+    theta1c_rad = si("theta1c_deg", DEG, "rad")
+    theta1s_rad = si("theta1s_deg", DEG, "rad")
 
     @model_validator(mode="after")
     def _check(self) -> Rig:
