@@ -46,6 +46,8 @@ from .layout import AERO_STATES_PER_POINT as NS, IN, OUT, PITCH_LINK_OUT
 from .multibody import kernels as mb
 from .structure import flap_stop_moment, gear_forces, lag_damper_moment
 
+NO_FLOW_M_S = 1e-6  # m/s: below this in-plane flow the wake skew and its direction are zero (round-off only)
+
 # ---- parameter groups of the plant (built by model.py; SI) ----------------------------------------------
 Air = namedtuple("Air", ["rho", "a_sound", "gravity", "wind", "vacuum"])
 """density (kg/m^3), speed of sound (m/s), gravity vector (3,) and wind (3,) (m/s^2, m/s, inertial);
@@ -134,7 +136,7 @@ def hub_flow(m, w):
     V_ax = vh0 * e[0, 0] + vh1 * e[0, 1] + vh2 * e[0, 2]
     ip0, ip1, ip2 = vh0 - V_ax * e[0, 0], vh1 - V_ax * e[0, 1], vh2 - V_ax * e[0, 2]
     V_ip = math.sqrt(ip0 * ip0 + ip1 * ip1 + ip2 * ip2)
-    if V_ip <= 1e-9:
+    if V_ip <= NO_FLOW_M_S:
         return V_ax, V_ip, 1.0, 0.0
     # the air moves along -ip relative to the hub: downstream
     cw = -(ip0 * e[1, 0] + ip1 * e[1, 1] + ip2 * e[1, 2]) / V_ip
@@ -217,7 +219,7 @@ def rotor_loads(m, w, y, xadot):
     g[OUT.rotor_H] = math.sqrt(max(0.0, rFx * rFx + rFz * rFz - thrust * thrust))
     g[OUT.v1c] = y[a.inflow + 1] if a.n_inflow == 3 else 0.0
     g[OUT.v1s] = y[a.inflow + 2] if a.n_inflow == 3 else 0.0
-    g[OUT.wake_skew] = math.atan2(V_ip, abs(V_ax + v0))
+    g[OUT.wake_skew] = math.atan2(V_ip, abs(V_ax + v0)) if V_ip > NO_FLOW_M_S else 0.0
     g[OUT.wake_azimuth] = math.atan2(sw, cw)
     g[OUT.hub_Mc] = M_c
     g[OUT.hub_Ls] = L_s
@@ -269,7 +271,7 @@ def wing_stage(m, w):
     f, v_s = slipstream_flow(m, w, W, W_s)
     S, ch, af, rho = m.wing.area, m.wing.chord, m.wing.airfoil, m.air.rho
     alpha, _, _, _ = wing_loads(c_hat, n_hat, W, rho, S * (1.0 - f) if f > 0.0 else S, ch, af, Fw, Mw)
-    alpha_s, V_s = alpha, 0.0
+    alpha_s, V_s = 0.0, 0.0
     if f > 0.0:
         alpha_s, V_s, _, _ = wing_loads(c_hat, n_hat, W_s, rho, S * f, ch, af, F_s, M_s)
         for c in range(3):
