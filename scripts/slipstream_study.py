@@ -37,16 +37,20 @@ def fly(overrides: dict):
     return build_dataset(rec), rec, sc
 
 
-def report(name, ds, sc) -> None:
+def report(name, ds, rec, sc) -> None:
     print(f"\n## {name}")
     for c in criteria(ds, sc):
         print("   ", c.line())
-    t = ds.time.values
+    g, t = rec.diag, rec.t
     for ti in TIMES_S:
         i = int(np.argmin(abs(t - ti)))
         print(f"    t = {ti:4.1f} s  tilt {float(ds.tilt[i]):5.1f} deg  speed {float(ds.speed_kt[i]):5.1f} kt  "
-              f"wing alpha {float(ds.wing_alpha[i]):6.1f} deg  wing lift {float(ds.wing_lift[i]) / 1e3:6.2f} kN  "
-              f"thrust {float(ds.thrust[i]) / 1e3:6.2f} kN")
+              f"wing alpha free {np.degrees(g[i, OUT.wing_alpha]):5.1f} / immersed "
+              f"{np.degrees(g[i, OUT.wing_alpha_slip]):5.1f} deg (f = {g[i, OUT.wing_immersed]:.2f})  "
+              f"wing lift {g[i, OUT.wing_lift] / 1e3:5.2f} kN  thrust {g[i, OUT.thrust] / 1e3:5.2f} kN")
+    conv = (t >= sc.conversion.start_s) & (t <= sc.conversion.end_s)
+    print(f"    conversion: peak thrust {g[conv, OUT.thrust].max() / 1e3:.2f} kN, least thrust "
+          f"{g[conv, OUT.thrust].min() / 1e3:.2f} kN, peak wing lift {g[conv, OUT.wing_lift].max() / 1e3:.2f} kN")
 
 
 def figure(runs) -> None:
@@ -55,21 +59,22 @@ def figure(runs) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, axs = plt.subplots(2, 1, figsize=(8, 7), sharex=True)
-    for (name, (ds, rec)), style in zip(runs.items(), ("-", "--", ":")):
-        t = ds.time.values
-        conv = (t >= 11.0) & (t <= 27.0)
-        axs[0].plot(t[conv], ds.wing_alpha.values[conv], style, label=f"{name}: free part")
-        f = rec.diag[:, OUT.wing_immersed]
+    fig, axs = plt.subplots(3, 1, figsize=(8, 9), sharex=True)
+    for (name, rec), style in zip(runs.items(), ("-", "--", ":")):
+        t, g = rec.t, rec.diag
+        k = (t >= 12.5) & (t <= 27.0)
+        axs[0].plot(t[k], np.degrees(g[k, OUT.wing_alpha]), style, label=f"{name}: free part")
+        f = g[:, OUT.wing_immersed]
         if f.max() > 0:
-            a = np.where(f > 0, np.degrees(rec.diag[:, OUT.wing_alpha_slip]), np.nan)
-            axs[0].plot(rec.t[conv], a[conv], style, lw=2, label=f"{name}: immersed part")
-        axs[1].plot(t[conv], ds.thrust.values[conv] / 1e3, style, label=name)
-    axs[0].set_ylabel("wing angle of attack (deg)")
-    axs[0].legend(fontsize=7)
-    axs[1].set_ylabel("rotor thrust (kN)")
-    axs[1].set_xlabel("time (s)")
-    axs[1].legend(fontsize=7)
+            a = np.where(f > 0, np.degrees(g[:, OUT.wing_alpha_slip]), np.nan)
+            axs[0].plot(t[k], a[k], style, lw=2.5, label=f"{name}: immersed part (f = {f[k].mean():.2f})")
+        axs[1].plot(t[k], g[k, OUT.wing_lift] / 1e3, style, label=name)
+        axs[2].plot(t[k], g[k, OUT.thrust] / 1e3, style, label=name)
+    for ax, lab in zip(axs, ("wing angle of attack (deg)", "wing lift (kN)", "rotor thrust (kN)")):
+        ax.set_ylabel(lab)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+    axs[2].set_xlabel("time (s); tilt 0 deg at 12 s, 75 deg at 21 s, 85 deg at 26 s")
     axs[0].set_title("Conversion: the wing in the rotor's slipstream (scripts/slipstream_study.py)")
     fig.tight_layout()
     FIGURE.parent.mkdir(parents=True, exist_ok=True)
@@ -81,8 +86,8 @@ def main() -> int:
     runs = {}
     for name, over in CASES.items():
         ds, rec, sc = fly(over)
-        report(name, ds, sc)
-        runs[name] = (ds, rec)
+        report(name, ds, rec, sc)
+        runs[name] = rec
     figure(runs)
     return 0
 
