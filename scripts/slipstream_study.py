@@ -49,6 +49,11 @@ def report(name, ds, rec, sc) -> None:
               f"{np.degrees(g[i, OUT.wing_alpha_slip]):5.1f} deg (f = {g[i, OUT.wing_immersed]:.2f})  "
               f"wing lift {g[i, OUT.wing_lift] / 1e3:5.2f} kN  thrust {g[i, OUT.thrust] / 1e3:5.2f} kN")
     conv = (t >= sc.conversion.start_s) & (t <= sc.conversion.end_s)
+    late = conv & (t > sc.conversion.start_s + 0.5)
+    i = int(np.argmin(abs(t - 11.5)))
+    print(f"    hover at 11.5 s: thrust {g[i, OUT.thrust] / 1e3:.2f} kN, wing force z {g[i, OUT.wing_Fz]:.2f} N, "
+          f"slipstream {g[i, OUT.slip_velocity]:.2f} m/s; conversion: largest immersed angle of attack "
+          f"{np.degrees(np.abs(g[late, OUT.wing_alpha_slip])).max():.1f} deg")
     print(f"    conversion: peak thrust {g[conv, OUT.thrust].max() / 1e3:.2f} kN, least thrust "
           f"{g[conv, OUT.thrust].min() / 1e3:.2f} kN, peak wing lift {g[conv, OUT.wing_lift].max() / 1e3:.2f} kN")
 
@@ -82,7 +87,25 @@ def figure(runs) -> None:
     print(f"\nwrote {FIGURE}")
 
 
+def hover_download() -> None:
+    """The momentum estimate of docs/aerodynamics.md at the reference aircraft's weight."""
+    from tiltwing.aero.airfoil import load_airfoil
+    from tiltwing.config import load_aircraft
+
+    ac = load_aircraft()
+    R, z, rho = ac.rotor.radius_m, ac.slipstream_distance_m, ac.air.density_kg_m3
+    v_h = (ac.weight_N / (2 * rho * ac.disk_area_m2)) ** 0.5
+    v_s = v_h * (1 + z / (z * z + R * R) ** 0.5)
+    tab = load_airfoil(ac.wing.airfoil)
+    cd0 = float(np.interp(0.0, tab.alpha, tab.cd[0]))
+    f = min(1.0, 2 * R / (1 + z / (z * z + R * R) ** 0.5) ** 0.5 / ac.wing.span_m)
+    print(f"hover download estimate at the weight {ac.weight_N / 1e3:.2f} kN: z = {z:.3f} m, v_h = {v_h:.2f} m/s, "
+          f"v_s = {v_s:.2f} m/s, R_s = {R / (1 + z / (z * z + R * R) ** 0.5) ** 0.5:.2f} m, f = {f:.2f}, "
+          f"c_d(0) = {cd0:.4f}, D = {0.5 * rho * v_s**2 * f * ac.wing.area_m2 * cd0:.2f} N")
+
+
 def main() -> int:
+    hover_download()
     runs = {}
     for name, over in CASES.items():
         ds, rec, sc = fly(over)

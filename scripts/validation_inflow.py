@@ -68,6 +68,7 @@ def steady(ac, sc):
     A = np.column_stack([np.ones_like(psi), np.cos(psi), np.sin(psi)])
     flap = np.degrees(np.linalg.lstsq(A, beta, rcond=None)[0])
     lam = np.array([g[:, OUT.v0].mean(), g[:, OUT.v1c].mean(), g[:, OUT.v1s].mean()]) / (Om * R)
+    steady.chi = float(g[:, OUT.wake_skew].mean())
     return CT, flap, lam
 
 
@@ -138,6 +139,9 @@ def main() -> int:
               f"C_T {CT:.5f}, beta0 {flap[0]:.2f} beta1c {flap[1]:.3f} beta1s {flap[2]:.3f} deg; "
               f"lambda0 {lm[0]:.4f} lambda1c {lm[1]:.4f} lambda1s {lm[2]:.4f}; rms vs data {rms:.4f}")
         models[label] = lm
+        kx = 15 * math.pi / 32 * math.tan(steady.chi / 2)
+        print(f"{'':11s}  wake skew chi {math.degrees(steady.chi):.1f} deg, Pitt-Peters k_x(chi) {kx:.2f}, "
+              f"lambda1c / lambda0 {lm[1] / lm[0]:.2f}")
     figure(psi, r, lam, models)
     return 0
 

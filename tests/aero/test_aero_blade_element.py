@@ -154,3 +154,31 @@ def test_hover_signs_thrust_up_torque_against_rotation(table):
     cna = 6.3025
     est = 0.5 * RHO * CHORD * cna * np.sum(wt * (30.0 * r) ** 2 * sec[0, :, 0])
     assert T[0] == pytest.approx(est, rel=0.06)
+
+
+def test_air_varying_along_the_blade_is_seen_point_by_point(table):
+    """BladeAir(v, dv): the air at a point r_j1 outboard of the CM is v + dv r_j1. Oracle: the same kernel, one
+    Gauss point at a time, with that point's air as a uniform air (the sections are independent)."""
+    r, wt = gauss_points(R_ROOT, R_TIP, 8)
+    pt_r = np.zeros((8, 3))
+    pt_r[:, 0] = r - R_CM
+    twist = TW1 * (r / R_TIP - 0.75)
+    R, w = _blade(psi=0.7, beta=0.05, theta=8 * D, Omega=30.0, beta_dot=0.1, theta_dot=0.0)
+    p_cm = R @ np.array([R_CM, 0, 0])
+    kin = BladeKinematics(R[None], np.cross(w, p_cm)[None], w[None])
+    v, dv = np.array([3.0, -1.0, -6.0]), np.array([0.0, 0.0, -0.8])  # downwash growing outboard (1/s)
+    airfoil = airfoil_model(table)
+    x = np.full((1, 8, 4), 0.01)
+    F, Mo, sec = np.zeros((1, 3)), np.zeros((1, 3)), np.zeros((1, 8, 8))
+    blade_element_loads(kin, BladeAir(v[None], dv[None]), RotorSections(CHORD, pt_r, twist, wt), airfoil, OPTS,
+                        RHO, A, x, np.zeros_like(x), BladeLoads(F, Mo, sec))
+    Fsum = np.zeros(3)
+    for j in range(8):
+        f1, m1, s1 = np.zeros((1, 3)), np.zeros((1, 3)), np.zeros((1, 1, 8))
+        blade_element_loads(kin, uniform_air(v + dv * pt_r[j, 0], 1),
+                            RotorSections(CHORD, pt_r[j:j + 1], twist[j:j + 1], wt[j:j + 1]), airfoil, OPTS, RHO,
+                            A, x[:, j:j + 1], np.zeros((1, 1, 4)), BladeLoads(f1, m1, s1))
+        np.testing.assert_allclose(sec[0, j], s1[0, 0], rtol=1e-12, atol=1e-12)
+        Fsum += f1[0]
+    np.testing.assert_allclose(F[0], Fsum, rtol=1e-12)
+    assert abs(sec[0, -1, 0] - sec[0, 0, 0]) > 0.01  # the gradient really changes alpha along the blade

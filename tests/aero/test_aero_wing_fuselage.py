@@ -85,3 +85,32 @@ def test_fuselage_drag_opposes_motion_with_axis_areas():
     assert F @ W > 0
     fuselage_drag(np.zeros(3), RHO, fx, fz, F)
     assert np.all(F == 0)
+
+
+# ---- the slipstream at the wing (aero/slipstream.py): momentum theory's limits ----------------------------------
+def test_slipstream_develops_from_the_disk_to_the_far_wake():
+    """Actuator disk in hover: v0 at the disk, 2 v0 and radius R / sqrt 2 far behind (Glauert; Leishman 2.3)."""
+    from tiltwing.aero.slipstream import slipstream_velocity
+
+    v0, R = 10.0, 5.0
+    v, Rs = slipstream_velocity(v0, 0.0, 1e-9, R)
+    assert v == pytest.approx(v0, rel=1e-9) and Rs == pytest.approx(R, rel=1e-9)
+    v, Rs = slipstream_velocity(v0, 0.0, 1e6, R)
+    assert v == pytest.approx(2 * v0, rel=1e-9) and Rs == pytest.approx(R / np.sqrt(2), rel=1e-9)
+    v, Rs = slipstream_velocity(v0, 0.0, R, R)  # one radius behind: 1 + 1/sqrt 2
+    assert v == pytest.approx(v0 * (1 + 1 / np.sqrt(2)), rel=1e-12)
+    # fast axial flow: little contraction (continuity with the free stream)
+    v, Rs = slipstream_velocity(1.0, 100.0, 1e6, R)
+    assert Rs == pytest.approx(R * np.sqrt(101.0 / 102.0), rel=1e-9)
+    # no flow toward the wing: none
+    assert slipstream_velocity(-1.0, 0.0, 1.0, R)[0] == 0.0
+    assert slipstream_velocity(5.0, -20.0, 1.0, R)[0] == 0.0
+    assert slipstream_velocity(5.0, 0.0, -1.0, R)[0] == 0.0
+
+
+@pytest.mark.parametrize("R_s, y_r, f", [(10.0, 0.0, 1.0), (2.0, 0.0, 0.5), (2.0, 3.0, 3.0 / 8.0),
+                                          (2.0, -4.0, 0.25), (1.0, 6.0, 0.0)])
+def test_immersed_fraction_is_the_overlap_of_slipstream_and_span(R_s, y_r, f):
+    from tiltwing.aero.slipstream import immersed_fraction
+
+    assert immersed_fraction(R_s, y_r, 8.0) == pytest.approx(f, abs=1e-15)

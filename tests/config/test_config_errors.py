@@ -170,6 +170,13 @@ CASES = [
      "100000000000.0", "<= 1e+10 N/m"),
     ("gear damping", "a", {"landing_gear.damping_x_N_s_per_m": 1e9}, "landing_gear.damping_x_N_s_per_m",
      "1000000000.0", "<= 1e+08 N s/m"),
+    # issue 12: slipstream, inflow model, cyclic
+    ("rotor off the wing", "a", {"wing.rotor_station_m": 4.5}, "wing.rotor_station_m", "4.5",
+     "within +-span_m / 2 = +-4 m"),
+    ("inflow model", "a", {"rotor.inflow": "vortex"}, "rotor.inflow", '"vortex"', "one of 'uniform', 'three_state'"),
+    ("slipstream not a bool", "a", {"wing.slipstream": "yes"}, "wing.slipstream", '"yes"', "true or false"),
+    ("cyclic too large", "s", {"rig.theta1c_deg": 45.0}, "rig.theta1c_deg", "45.0", "<= 30 deg (MAX_CYCLIC_DEG"),
+    ("cyclic too negative", "s", {"rig.theta1s_deg": -31.0}, "rig.theta1s_deg", "-31.0", ">= -30 deg"),
 ]
 
 

@@ -85,3 +85,22 @@ def test_cyclic_tilts_the_disk_as_the_textbook_flap_response():
     _, turned = tower("uniform", cyclic=(2.0, 0.0))  # the same response turned by 90 deg (isotropic rotor)
     assert turned["flap_deg"][2] == pytest.approx(s["flap_deg"][1], rel=1e-4)  # measured 9e-6 (transients)
     assert turned["flap_deg"][1] == pytest.approx(-s["flap_deg"][2], rel=1e-3)
+
+
+def test_cyclic_from_python_in_external_mode():
+    """Simulation.set_input(cyclic_c=..., cyclic_s=...) (rad): the same pitch harmonic as from the scenario."""
+    from tiltwing.timeloop import Simulation, run
+
+    ac = aircraft_from_dict({})
+    sc = scenario_from_dict({
+        "solver": {"end_time_s": 1.0, "output_step_s": 0.002}, "spin_up": {"rotor_speed_rad_s": OMEGA},
+        "rig": {"mode": "whirl_tower", "rotor_speed": "held", "collective": "fixed", "fixed_collective_deg": 8.0}})
+    sim = Simulation(ac, sc, collective="external")
+    sim.set_input(collective=0.0, tilt=0.0, rotor=0.0, cyclic_c=math.radians(1.0), cyclic_s=math.radians(-1.5))
+    run(sim)
+    rec = sim.records()
+    m = rec.t > 0.5  # the tracking law (60 rad/s) has caught the step at t = 0
+    psi = rec.q("psi")[m]
+    A = np.column_stack([np.ones_like(psi), np.cos(psi), np.sin(psi)])
+    pitch = np.degrees(np.linalg.lstsq(A, rec.q("theta")[m][:, 0], rcond=None)[0])
+    assert pitch == pytest.approx([0.0, 1.0, -1.5], abs=1e-5)  # external: the collective starts at the ground 0

@@ -1,7 +1,7 @@
 """Three-state Pitt-Peters dynamic inflow, dimensional form (valid through Omega = 0).
 
 Equations (docs/inflow.md, docs/theory.md section 5.2; Pitt & Peters 1981, Vertica 5(1); Peters & HaQuang
-1988, JAHS 33(4); Chen 1990, NASA TM 102219)
+1988, JAHS 33(4); Chen 1989, NASA TM 102219)
 ----------------------------------------------------------------------------------------------------------
 Induced velocity over the disk, positive along -n (downwash), r from the hub, psi the blade azimuth:
 
