@@ -28,7 +28,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .flight_control import MODE_FLIGHT, PHASES, flight_phase
-from .layout import OUT
+from .layout import IN, OUT
 
 D = OUT._asdict()
 
@@ -218,16 +218,21 @@ class Monitor:
                 return "record", float("nan"), "finite", f"non-finite value of {', '.join(what)}"
             checks.append((i, nonfinite))
         with np.errstate(invalid="ignore"):
-            drifts = [("tilt_drift", np.abs(q[:, ad.tilt] - g[:, D["delta_sched"]]), "wing tilt"),
-                      ("azimuth_drift", np.abs(q[:, ad.azimuth] - g[:, D["psi_sched"]]), "rotor azimuth")]
+            drifts = [("tilt_drift", np.abs(q[:, ad.tilt] - g[:, D["delta_sched"]]), "wing tilt", lim.drift_rad),
+                      ("azimuth_drift", np.abs(q[:, ad.azimuth] - g[:, D["psi_sched"]]), "rotor azimuth",
+                       lim.drift_rad)]
+            cyclic = self.model.rotor.cyclic_omega > 0.0
+            spread = pitch_spread(theta, q[:, ad.azimuth], sim.work.u, cyclic)
+            tol = max(lim.drift_rad, CYCLIC_TRACKING_RAD) if cyclic else lim.drift_rad
             for k in range(1, nb):
-                drifts.append((f"pitch_drift[blade {k}]", np.abs(theta[:, k] - theta[:, 0]), f"pitch of blade {k}"))
-            for name, a, what in drifts:
-                i = first(a > lim.drift_rad)
+                drifts.append((f"pitch_drift[blade {k}]", np.abs(spread[:, k] - spread[:, 0]), f"pitch of blade {k}",
+                               tol))
+            for name, a, what, tol in drifts:
+                i = first(a > tol)
                 if i is not None:
-                    checks.append((i, lambda i=i, a=a, name=name, what=what: (
-                        name, float(a[i]), f"{lim.drift_rad:g} rad",
-                        f"driving-constraint drift of the {what} = {a[i]:.3g} rad exceeds {lim.drift_rad:g} rad")))
+                    checks.append((i, lambda i=i, a=a, name=name, what=what, tol=tol: (
+                        name, float(a[i]), f"{tol:g} rad",
+                        f"driving-constraint drift of the {what} = {a[i]:.3g} rad exceeds {tol:g} rad")))
             p = self.model.structure
             for k in range(nb):
                 b = beta[:, k]
@@ -354,3 +359,19 @@ def preflight(aircraft, scenario, scenario_source: str = "<scenario>") -> None:
                                 f"{MAX_RECORD_BYTES / 2**30:.0f} GiB)", sol.output_step_s))
     if problems:
         raise ConfigError(problems, "run size")
+
+
+#: rad: how far a blade may stray from the swashplate's cyclic reference (the tracking law of
+#: plant.cyclic_pitch_drive integrates it with the RK4 step: measured 1e-8 rad at 3 deg of cyclic, 1 ms step)
+CYCLIC_TRACKING_RAD = 1e-6
+
+
+def pitch_spread(theta: np.ndarray, psi: np.ndarray, u: np.ndarray, cyclic: bool) -> np.ndarray:
+    """The blade pitches (n, n_b) less the swashplate's cyclic reference theta1c cos psi_k + theta1s sin psi_k
+    (plant.cyclic_pitch_drive) when the cyclic drive is on: what is left of one blade against another is the
+    driving constraints' drift."""
+    if not cyclic:
+        return theta
+    nb = theta.shape[1]
+    psi_k = psi[:, None] + 2.0 * np.pi * np.arange(nb)[None, :] / nb
+    return theta - (u[IN.cyclic_c] * np.cos(psi_k) + u[IN.cyclic_s] * np.sin(psi_k))

@@ -102,7 +102,8 @@ class Simulation:
         return self.step * self.h
 
     def set_input(self, **u: float) -> None:
-        """Set the plant inputs (rad/s^2, by name: collective, tilt, rotor) used in 'external' mode."""
+        """Set the plant inputs used in 'external' mode, by name: collective, tilt, rotor (accelerations,
+        rad/s^2), cyclic_c, cyclic_s (the swashplate's theta1c, theta1s, rad)."""
         from .layout import INPUTS
 
         for name, value in u.items():

@@ -104,3 +104,16 @@ def test_cyclic_from_python_in_external_mode():
     A = np.column_stack([np.ones_like(psi), np.cos(psi), np.sin(psi)])
     pitch = np.degrees(np.linalg.lstsq(A, rec.q("theta")[m][:, 0], rcond=None)[0])
     assert pitch == pytest.approx([0.0, 1.0, -1.5], abs=1e-5)  # external: the collective starts at the ground 0
+
+
+def test_a_cyclic_run_passes_the_health_checks():
+    """simulate() (the CLI's loop with the health monitor): the cyclic is not a driving-constraint drift."""
+    from tiltwing import simulate
+
+    sc = scenario_from_dict({
+        "solver": {"end_time_s": 1.0}, "spin_up": {"rotor_speed_rad_s": OMEGA},
+        "rig": {"mode": "whirl_tower", "rotor_speed": "held", "collective": "fixed", "fixed_collective_deg": 8.0,
+                "theta1c_deg": 1.0, "theta1s_deg": -3.0}})
+    ds = simulate(aircraft_from_dict({"rotor": {"inflow": "three_state"}}), sc)
+    assert ds.attrs["status"] == "ok", ds.attrs.get("failure")
+    assert "pitch" not in str(ds.attrs.get("warnings", ""))
