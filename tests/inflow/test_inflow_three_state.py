@@ -15,6 +15,9 @@ from scipy.optimize import fsolve
 from tiltwing.inflow.pitt_peters import M11_PETERS, inflow_rate, momentum_v0
 from tiltwing.inflow.three_state import three_state_rate
 
+# fsolve stops "without good progress" once the residual is at round-off; the residual is asserted instead
+pytestmark = pytest.mark.filterwarnings("ignore:The iteration is not making good progress")
+
 RHO, R = 1.225, 5.0
 A = math.pi * R * R
 
