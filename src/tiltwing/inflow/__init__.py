@@ -1,4 +1,5 @@
-"""tiltwing.inflow: Pitt-Peters uniform dynamic inflow in dimensional form (see pitt_peters.py, docs/inflow.md)."""
+"""tiltwing.inflow: Pitt-Peters dynamic inflow in dimensional form, uniform (pitt_peters.py, the paper's) and
+three-state (three_state.py); docs/inflow.md."""
 
 from .pitt_peters import (
     M11_CORRECTED,
@@ -10,6 +11,7 @@ from .pitt_peters import (
     inflow_rate,
     momentum_v0,
 )
+from .three_state import M_HARMONIC, SKEW_COUPLING, pitt_peters_gradient, three_state_rate, wake_skew
 
 __all__ = [
     "M11_CORRECTED",
@@ -20,4 +22,9 @@ __all__ = [
     "hover_time_constant",
     "inflow_rate",
     "momentum_v0",
+    "M_HARMONIC",
+    "SKEW_COUPLING",
+    "pitt_peters_gradient",
+    "three_state_rate",
+    "wake_skew",
 ]
