@@ -129,7 +129,7 @@ def figure(psi, r, lam, models) -> None:
 def main() -> int:
     psi, r, lam = measured()
     fit = fit_harmonics(psi, r, lam)
-    print(f"measured, fitted: lambda0 {fit[0]:.4f}  lambda1c {fit[1]:.4f}  lambda1s {fit[2]:.4f}  "
+    print(f"measured ({len(psi)} points), fitted: lambda0 {fit[0]:.4f}  lambda1c {fit[1]:.4f}  lambda1s {fit[2]:.4f}  "
           f"(rms of the data about the fit {np.sqrt(np.mean((lam - model_lambda(fit, psi, r)) ** 2)):.4f})")
     models = {}
     for inflow, label in (("uniform", "uniform"), ("three_state", "three-state")):

@@ -56,7 +56,7 @@ def test_the_data_fit_has_the_fore_aft_gradient_and_no_lateral_one():
 
 def test_three_state_gets_the_fore_aft_gradient_uniform_only_the_mean():
     """The three-state model: lambda1c 0.0179 against the measured 0.0251 (71 %), lambda1s ~ 0 as measured,
-    rms error over the 132 points 0.010 against the uniform model's 0.016. Both models' lambda0, 0.0136, is
+    rms error over the 139 points 0.010 against the uniform model's 0.016. Both models' lambda0, 0.0136, is
     twice the fitted 0.0062: the measurement plane lies a chord above the disk and the root upwash and the tip
     vortices (psi = 90 deg) lie outside a linear inflow."""
     psi, r, lam = measured()
