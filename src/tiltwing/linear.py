@@ -65,36 +65,47 @@ def free_state_index(layout) -> np.ndarray:
                            np.arange(b["aero"].start, b["aero"].stop), np.arange(b["inflow"].start, b["inflow"].stop)])
 
 
+def _central_differences(fun, y0, u0, idx, step):
+    """(d fun / d y[idx], d fun / d u) about (y0, u0) by central differences, step h = step (1 + |x|)."""
+    cols_y, cols_u = [], []
+    for k in idx:
+        h = step * (1.0 + abs(y0[k]))
+        yp, ym = y0.copy(), y0.copy()
+        yp[k] += h
+        ym[k] -= h
+        cols_y.append((fun(yp, u0) - fun(ym, u0)) / (2.0 * h))
+    for i in range(len(u0)):
+        h = step * (1.0 + abs(u0[i]))
+        up, um = u0.copy(), u0.copy()
+        up[i] += h
+        um[i] -= h
+        cols_u.append((fun(y0, up) - fun(y0, um)) / (2.0 * h))
+    n_out = len(fun(y0, u0))
+    J_y = np.array(cols_y).T if cols_y else np.zeros((n_out, 0))
+    return J_y.reshape(n_out, len(idx)), np.array(cols_u).T.reshape(n_out, len(u0))
+
+
+def _operating_point(sim, y, u, index):
+    lay = sim.layout
+    y0 = np.array(sim.y if y is None else y, float)
+    u0 = np.zeros(len(INPUTS)) if u is None else np.asarray(u, float)
+    idx = free_state_index(lay) if index is None else np.asarray(index, np.int64)
+    return y0, u0, idx, make_work(sim.model, lay.n_diag)
+
+
 def linearize(sim, y=None, u=None, step: float = 1e-6, index=None) -> Linearization:
     """A and B of the plant of ``sim`` (a timeloop.Simulation, or anything with ``model`` and ``layout``)
     about state y (default: its current state) and inputs u (default: zero accelerations, i.e. the drives at
     constant rate). ``index``: a subset of the free states (default: all of them), e.g. the structural ones
     in vacuum, where the frozen section states couple to nothing."""
     m, lay = sim.model, sim.layout
-    y0 = np.array(sim.y if y is None else y, float)
-    u0 = np.zeros(len(INPUTS)) if u is None else np.asarray(u, float)
-    w = make_work(m, lay.n_diag)
-    idx = free_state_index(lay) if index is None else np.asarray(index, np.int64)
+    y0, u0, idx, w = _operating_point(sim, y, u, index)
 
     def f(y, u):
         plant_derivatives(m, w, y, u)
         return w.ydot[idx].copy()
 
-    n = len(idx)
-    A = np.zeros((n, n))
-    for j, k in enumerate(idx):
-        h = step * (1.0 + abs(y0[k]))
-        yp, ym = y0.copy(), y0.copy()
-        yp[k] += h
-        ym[k] -= h
-        A[:, j] = (f(yp, u0) - f(ym, u0)) / (2.0 * h)
-    B = np.zeros((n, len(u0)))
-    for i in range(len(u0)):
-        k = step * (1.0 + abs(u0[i]))
-        up, um = u0.copy(), u0.copy()
-        up[i] += k
-        um[i] -= k
-        B[:, i] = (f(y0, up) - f(y0, um)) / (2.0 * k)
+    A, B = _central_differences(f, y0, u0, idx, step)
     names = lay.state_names()
     return Linearization(A=A, B=B, states=tuple(names[k] for k in idx), inputs=INPUTS, index=idx)
 
@@ -109,29 +120,13 @@ def output_matrices(sim, outputs, y=None, u=None, step: float = 1e-6, index=None
     if missing:
         raise KeyError(f"no output named {missing[0]!r}; the outputs are {', '.join(names)}")
     rows = [names.index(o) for o in outputs]
-    y0 = np.array(sim.y if y is None else y, float)
-    u0 = np.zeros(len(INPUTS)) if u is None else np.asarray(u, float)
-    w = make_work(m, lay.n_diag)
-    idx = free_state_index(lay) if index is None else np.asarray(index, np.int64)
+    y0, u0, idx, w = _operating_point(sim, y, u, index)
 
     def g(y, u):
         plant_derivatives(m, w, y, u)
         return w.diag[rows].copy()
 
-    C = np.zeros((len(rows), len(idx)))
-    for j, k in enumerate(idx):
-        h = step * (1.0 + abs(y0[k]))
-        yp, ym = y0.copy(), y0.copy()
-        yp[k] += h
-        ym[k] -= h
-        C[:, j] = (g(yp, u0) - g(ym, u0)) / (2.0 * h)
-    D = np.zeros((len(rows), len(u0)))
-    for i in range(len(u0)):
-        k = step * (1.0 + abs(u0[i]))
-        up, um = u0.copy(), u0.copy()
-        up[i] += k
-        um[i] -= k
-        D[:, i] = (g(y0, up) - g(y0, um)) / (2.0 * k)
+    C, D = _central_differences(g, y0, u0, idx, step)
     return C, D, tuple(outputs)
 
 

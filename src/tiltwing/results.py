@@ -109,11 +109,11 @@ def dataset_rows(rec) -> list[tuple]:
     Every row is computed record by record (no variable mixes times), so the rows of a run's records taken
     chunk by chunk are the rows of the whole run: ResultsWriter relies on it."""
     lay = rec.layout
-    a, nb, z0 = lay.addr, lay.n_blades, lay.static_z
+    a, z0 = lay.addr, lay.static_z
     q, qd = rec.y[:, lay.blocks["q"]], rec.y[:, lay.blocks["qdot"]]
     g = rec.diag
     D = OUT._asdict()
-    T, dims_b, dims_bs = ("time",), ("time", "blade"), ("time", "blade", "section")
+    T = ("time",)
     beta, theta, zeta = q[:, a.flap], q[:, a.pitch], q[:, a.lag]
     x, z, tilt, psi = q[:, a.x], q[:, a.z], q[:, a.tilt], q[:, a.azimuth]
     rows = [
@@ -172,10 +172,20 @@ def dataset_rows(rec) -> list[tuple]:
         ("tilt_drift", T, tilt - g[:, D["delta_sched"]], "rad", "driving-constraint drift of the wing tilt"),
         ("azimuth_drift", T, psi - g[:, D["psi_sched"]], "rad", "driving-constraint drift of the azimuth"),
         ("phase", T, g[:, D["phase"]].astype(np.int8), "1", "flight phase (flag_meanings)"),
+    ]
+    return rows + _blade_rows(rec, beta, theta, zeta)
+
+
+def _blade_rows(rec, beta, theta, zeta) -> list[tuple]:
+    """The per-blade and per-section rows of dataset_rows."""
+    nb = rec.layout.n_blades
+    g = rec.diag
+    dims_b, dims_bs = ("time", "blade"), ("time", "blade", "section")
+    return [
         ("flap", dims_b, beta * RAD2DEG, "degree", "flap angle beta (tip toward +n)"),
         ("lag", dims_b, zeta * RAD2DEG, "degree", "lag angle zeta (back, against the rotation)"),
         ("pitch", dims_b, theta * RAD2DEG, "degree", "blade pitch theta (leading edge up)"),
-        ("pitch_drift", dims_b, (theta - theta[:, :1]) , "rad", "pitch driving-constraint drift from blade 0"),
+        ("pitch_drift", dims_b, (theta - theta[:, :1]), "rad", "pitch driving-constraint drift from blade 0"),
         ("pitch_link_moment", dims_b, g[:, PITCH_LINK_OUT:PITCH_LINK_OUT + nb], "N m", "pitch-link moment (pitch drive multiplier)"),
         ("section_alpha", dims_bs, rec.sec[..., 0] * RAD2DEG, "degree", "section angle of attack"),
         ("section_speed", dims_bs, rec.sec[..., 1], "m s-1", "section speed relative to the air"),
@@ -183,7 +193,6 @@ def dataset_rows(rec) -> list[tuple]:
         ("section_CC", dims_bs, rec.sec[..., 3], "1", "section chord-force coefficient"),
         ("section_normal_force", dims_bs, rec.sec[..., 5], "N m-1", "section normal force per unit span"),
     ]
-    return rows
 
 
 def build_dataset(rec, attrs: dict | None = None) -> xr.Dataset:
@@ -352,7 +361,7 @@ class ResultsWriter:
             return
         ds = build_dataset(records, attrs=self.attrs)
         self.rewrite_note = rewrite_atomically(cf_encoded(ds), self.path)
-        if self.rewrite_note and self.failed and not readable(self.path, self.n):
+        if self.rewrite_note and self.failed and not faithful(self.path, ds):
             self.rewrite_note = salvage(ds, self.path)
 
 
@@ -375,21 +384,28 @@ def _os_reason(e: BaseException) -> str:
     return getattr(e, "strerror", None) or _one_line(e)
 
 
-def readable(path: Path, n: int) -> bool:
-    """The file opens as a dataset of n records."""
+def faithful(path: Path, ds: xr.Dataset) -> bool:
+    """The file opens and holds exactly the data of ``ds`` (every variable, bit for bit): after a failed write
+    HDF5 can leave a readable file whose last flushed chunks were never stored (a full disk)."""
     try:
-        with xr.open_dataset(path, engine="h5netcdf") as ds:
-            return ds.sizes.get("time", -1) == n
+        with xr.open_dataset(path, engine="h5netcdf") as f:
+            if f.sizes.get("time", -1) != ds.sizes["time"]:
+                return False
+            return all(np.array_equal(f[n].values, v.values, equal_nan=v.dtype.kind == "f")
+                       for n, v in ds.data_vars.items())
     except Exception:  # noqa: BLE001
         return False
 
 
 def salvage(ds: xr.Dataset, path: Path) -> str:
-    """Replace an unreadable results file by ``ds`` (in memory) where the damaged file was: its space is freed
-    first, so this fits where the rewrite did not. Returns what happened."""
+    """Replace a damaged results file by ``ds`` (in memory) where it was: its space is freed first, so this
+    fits where the rewrite did not; the bytes are made in memory and written with plain file writes (HDF5
+    failing while it writes can take the process down). Returns what happened."""
     try:
+        data = cf_encoded(ds).to_netcdf(engine="h5netcdf")
         Path(path).unlink(missing_ok=True)
-        cf_encoded(ds).to_netcdf(path, engine="h5netcdf")
+        with open(path, "wb") as f:
+            f.write(data)
         return "the streamed file was damaged by the failed write; rewritten from the records in memory"
     except Exception as e:  # noqa: BLE001
         return f"could not save the records ({_one_line(e)})"
