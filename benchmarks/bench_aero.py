@@ -68,7 +68,7 @@ def setup():
         w_blade[b] = [0.0, 0.0, Omega]
         v_cm[b] = np.cross(w_blade[b], p_cm[b])
     v_air = np.array([0.0, 0.0, -10.0])
-    x = np.full((nb, npt, 4), 0.01)
+    x = np.full((nb, npt, N_SECTION_STATES), 0.01)
     xdot = np.zeros_like(x)
     F = np.zeros((nb, 3))
     Mo = np.zeros((nb, 3))

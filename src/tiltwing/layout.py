@@ -7,12 +7,13 @@ namedtuple of ints and int arrays, the compiled face of the layout), Python read
 
 State vector (blocks in this order, offsets from the declared sizes):
 
-    y = [ q (n_q) | qdot (n_q) | aero (n_b n_p 4) | inflow (1) | control (2) ]
+    y = [ q (n_q) | qdot (n_q) | aero (n_b n_p 8) | inflow (1) | control (2) ]
 
     q, qdot   joint coordinates and rates, in the tree's body order (names: x, z, delta, psi, beta_k,
               theta_k, zeta_k); units m, rad and m/s, rad/s
-    aero      Beddoes-Leishman section states of blade k, Gauss point j, state s at aero + 4 (k n_p + j) + s
-              (dimensionless angles; aero/section.py)
+    aero      Beddoes-Leishman section states of blade k, Gauss point j, state s at aero + 8 (k n_p + j) + s
+              (the count aero/section.py declares, N_SECTION_STATES; dimensionless; aero/section.py and
+              aero/dynamic_stall.py)
     inflow    uniform induced velocity v0 (m/s; inflow/pitt_peters.py)
     control   speed command U_c (m/s) and its rate U_c_dot (m/s^2) (control/command_filter.py)
 
@@ -31,11 +32,14 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .aero.section import N_SECTION_STATES
+
 BLOCK_DOC = {
     "q": ("joint coordinates (table below)", "m, rad"),
     "qdot": ("their rates", "m/s, rad/s"),
-    "aero": ("Beddoes-Leishman section states, blade-major: blade k, point j, state s at aero + 4 (n_p k + j) + s; "
-             "s = xi1, xi2 (dimensionless angles), x3 (rad s), eta4 (rad)", "see aerodynamics.md"),
+    "aero": ("Beddoes-Leishman section states, blade-major: blade k, point j, state s at aero + 8 (n_p k + j) + s; "
+             "s = xi1, xi2 (dimensionless angles), x3 (rad s), eta4 (rad), then the separated flow: C_N', 1 - f'', "
+             "C_N^v (dimensionless), tau_v (semichords; 0 unless dynamic stall is on)", "see aerodynamics.md"),
     "inflow": ("uniform induced velocity v0, positive along -n (the hover downwash)", "m/s"),
     "control": ("speed command U_c, then its rate U_c_dot", "m/s, m/s^2"),
 }
@@ -69,7 +73,7 @@ PITCH_LINK_OUT = N_OUT
 
 #: declared state counts of the modules (aero: per section point; inflow: per rotor; control: the flight
 #: controller's speed-command filter)
-AERO_STATES_PER_POINT = 4
+AERO_STATES_PER_POINT = N_SECTION_STATES
 INFLOW_STATES = 1
 CONTROL_STATES = 2
 

@@ -155,11 +155,12 @@ def test_cambered_table_zero_lift_angle_and_zero_lift(table, fit0012):
     assert r["alpha1"] == pytest.approx(fit0012["alpha1"], abs=0.06 * D)
     bl = fit_bl_constants(cam)
     assert bl[0, blc.COL_ALPHA0] == r["alpha0"]
-    # held at alpha0 the section carries no lift: the force is the profile drag C_D0 along the wind, so
+    # held at alpha0 the section carries no lift: the force is the profile drag C_D0 along the wind, so (1500
+    # semichords: the slow Wagner term of the low-Mach row, b1 = 0.0455, has decayed to e^-68)
     # C_N = C_D0 sin(alpha0), C_C = -C_D0 cos(alpha0) (measured to 3e-16)
     a0, cd0 = r["alpha0"], r["cd0"]
     V = 0.1 * A_SOUND
-    h = run_section(np.linspace(0.0, 250 * 0.5 / V, 2001), a0, V, 0.5, pitch_rate=0.0, table=cam)
+    h = run_section(np.linspace(0.0, 750 * 0.5 / V, 2001), a0, V, 0.5, pitch_rate=0.0, table=cam)
     assert h.alpha_E[-1] == pytest.approx(a0, abs=1e-15)
     assert abs(h.C_L[-1]) < 1e-14
     assert h.C_N[-1] == pytest.approx(cd0 * math.sin(a0), abs=1e-14)

@@ -43,9 +43,16 @@ def test_interpolation_and_flat_extension():
     mid = _row(0.35)
     assert mid[blc.COL_ALPHA1] == pytest.approx(0.5 * (15.25 + 12.5) * D, rel=1e-12)
     assert mid[blc.COL_S2] == pytest.approx(0.5 * (2.3 + 1.6) * D, rel=1e-12)
-    for M, ref in ((0.0, 0.3), (0.1, 0.3), (0.9, 0.7), (2.0, 0.7)):
+    for M, ref in ((0.9, 0.7), (2.0, 0.7)):
         r, r0 = _row(M), _row(ref)
         assert np.array_equal(r[1:], r0[1:]), M  # held flat beyond the table
+    # below M = 0.3 only the indicial constants and K_I change (toward the M = 0 row: Jones, pi/6)
+    low, r3 = _row(0.1), _row(0.3)
+    changing = [blc.COL_A1, blc.COL_B1, blc.COL_A2, blc.COL_B2, blc.COL_KI]
+    same = [c for c in range(1, blc.N_COLS) if c not in changing]
+    assert np.allclose(low[same], r3[same], rtol=1e-14, atol=0.0)
+    assert low[blc.COL_B1] == pytest.approx(0.0455 + (0.14 - 0.0455) / 3, rel=1e-12)
+    assert low[blc.COL_KI] == pytest.approx(math.pi / 6 + (1 - math.pi / 6) / 3, rel=1e-12)
 
 
 def test_lift_slope_matches_packaged_table(table):

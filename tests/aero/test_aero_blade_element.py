@@ -10,6 +10,7 @@ from tiltwing.aero import (
     DEFAULT_SECTION_OPTIONS as OPTS, BladeKinematics, BladeLoads, RotorSections, airfoil_model, blade_element_loads,
     gauss_points, section_loads, section_state_coefficients,
 )
+from tiltwing.aero.section import N_SECTION_STATES as NS
 
 D = math.pi / 180
 RHO, A, CHORD = 1.225, 340.3, 0.4
@@ -64,8 +65,8 @@ def _section_world(r, R, w, p_cm, v_cm, table):
     lam, g = np.empty(4), np.empty(4)
     airfoil = airfoil_model(table)
     section_state_coefficients(UT, UP, q, CHORD, A, airfoil, OPTS, lam, g)
-    x = -g / lam
-    FN, FC, M, *_ = section_loads(UT, UP, q, CHORD, RHO, A, airfoil, OPTS, x, np.empty(4))
+    x = np.concatenate([-g / lam, np.zeros(NS - 4)])
+    FN, FC, M, *_ = section_loads(UT, UP, q, CHORD, RHO, A, airfoil, OPTS, x, np.empty(NS))
     f = FN * ns + FC * c
     return f, np.cross(rw, f) + M * e1, x
 
@@ -78,7 +79,7 @@ def test_blade_integral_matches_scipy_quad(table):
     pt_r = np.zeros((8, 3))
     pt_r[:, 0] = r - R_CM
     twist = TW1 * (r / R_TIP - 0.75)
-    x = np.empty((1, 8, 4))
+    x = np.empty((1, 8, NS))
     for j in range(8):
         x[0, j] = _section_world(r[j], R, w, p_cm, v_cm, table)[2]
     xdot = np.zeros_like(x)
@@ -120,7 +121,7 @@ def test_hover_signs_thrust_up_torque_against_rotation(table):
         Rb[b], wb[b] = R, w
         pc[b] = R @ np.array([R_CM, 0, 0])
         vc[b] = np.cross(w, pc[b])
-    x = np.zeros((nb, 8, 4))
+    x = np.zeros((nb, 8, NS))
     airfoil = airfoil_model(table)
     # settle the states: the section equations are linear, x = -g / lam at each point
     for b in range(nb):
@@ -132,7 +133,7 @@ def test_hover_signs_thrust_up_torque_against_rotation(table):
             ns = Rb[b] @ [0, -math.sin(tw), math.cos(tw)]
             lam, g = np.empty(4), np.empty(4)
             section_state_coefficients(-Wv @ c, Wv @ ns, 0.0, CHORD, A, airfoil, OPTS, lam, g)
-            x[b, j] = -g / lam
+            x[b, j, :4] = -g / lam
     xdot, F, Mo, sec = np.zeros_like(x), np.zeros((nb, 3)), np.zeros((nb, 3)), np.zeros((nb, 8, 8))
     blade_element_loads(BladeKinematics(Rb, vc, wb), np.array([0, 0, -5.0]), RotorSections(CHORD, pt_r, twist, wt),
                         airfoil, OPTS, RHO, A, x, xdot, BladeLoads(F, Mo, sec))

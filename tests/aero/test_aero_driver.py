@@ -7,7 +7,7 @@ import pytest
 
 from tiltwing.aero import harmonic_pitch, naca0012, run_section, run_section_uv
 from tiltwing.aero.bl_constants import N_COLS, bl_at_mach, bl_table
-from tiltwing.aero.section import kirchhoff_separation_point
+from tiltwing.aero.section import N_SECTION_STATES as NS, kirchhoff_separation_point
 
 D = math.pi / 180
 
@@ -36,7 +36,7 @@ def test_default_pitch_rate_is_alpha_dot_and_options_checked():
     h = run_section(m.t, m.alpha, m.V, 0.5, table=naca0012("2e6"), tc_factor=1.0, fade_speed=0.5)
     h2 = run_section(m.t, m.alpha, m.V, 0.5, table=naca0012("2e6"), time_constant_factor=1.0, fade_speed=0.5)
     assert np.array_equal(h.C_N, h2.C_N)
-    assert np.all(np.isfinite(h.C_L)) and h.states.shape == (m.t.size, 4)
+    assert np.all(np.isfinite(h.C_L)) and h.states.shape == (m.t.size, NS)
     # C_L, C_D are the wind-axis projections of C_N, C_C
     assert np.allclose(h.C_L, h.C_N * np.cos(h.alpha) + h.C_C * np.sin(h.alpha))
     assert np.allclose(h.C_D, h.C_N * np.sin(h.alpha) - h.C_C * np.cos(h.alpha))

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from tiltwing.aero import run_section, run_section_uv, section_loads, section_state_coefficients
-from tiltwing.aero.section import DEFAULT_BLEND_HI, DEFAULT_BLEND_LO, smoothstep
+from tiltwing.aero.section import DEFAULT_BLEND_HI, DEFAULT_BLEND_LO, N_SECTION_STATES as NS, smoothstep
 
 from aero_testutil import kirchhoff_cn
 
@@ -72,8 +72,8 @@ def test_beyond_blend_is_exactly_the_static_table(alpha_deg, table, kernel_args)
     airfoil, opts = kernel_args
     a = alpha_deg * D
     V = 60.0
-    x = np.array([0.3, 0.1, 0.01, 0.0])  # any states: the unsteady branch has zero weight here
-    xd = np.zeros(4)
+    x = np.array([0.3, 0.1, 0.01, 0.0, 0.0, 0.0, 0.0, 0.0])  # any states: the unsteady branch has zero weight
+    xd = np.zeros(NS)
     FN, FC, M, alpha, Vo, CN, CC, CM = section_loads(V * math.cos(a), V * math.sin(a), 0.3, 0.4, 1.225, A_SOUND,
                                                      airfoil, opts, x, xd)
     cl, cd, cm = table.lookup(a, V / A_SOUND)
@@ -96,8 +96,8 @@ def test_blend_weight_is_c1():
 
 def test_still_air_gives_finite_zeros(kernel_args):
     airfoil, opts = kernel_args
-    x = np.array([2.0, 0.5, 0.1, 0.05])
-    xd = np.full(4, np.nan)
+    x = np.array([2.0, 0.5, 0.1, 0.05, 0.3, 0.2, 0.1, 1.0])
+    xd = np.full(NS, np.nan)
     out = section_loads(0.0, 0.0, 0.7, 0.4, 1.225, A_SOUND, airfoil, opts, x, xd)
     assert out == (0.0,) * 8 and np.all(xd == 0.0)
     lam, g = np.full(4, np.nan), np.full(4, np.nan)
@@ -115,12 +115,13 @@ def test_state_derivative_is_the_linear_equation(kernel_args):
         V = rng.uniform(0.0, 3.0) if rng.random() < 0.3 else rng.uniform(0.0, 250.0)
         a = rng.uniform(-math.pi, math.pi)
         rate = rng.normal(0.0, 2.0)
-        x = rng.normal(0.0, 1.0, 4)
-        xd = np.empty(4)
+        x = rng.normal(0.0, 1.0, NS)
+        xd = np.empty(NS)
         lam, g = np.empty(4), np.empty(4)
         section_loads(V * math.cos(a), V * math.sin(a), rate, 0.4, 1.225, A_SOUND, airfoil, opts, x, xd)
         section_state_coefficients(V * math.cos(a), V * math.sin(a), rate, 0.4, A_SOUND, airfoil, opts, lam, g)
-        assert np.allclose(xd, lam * x + g, rtol=1e-13, atol=1e-12)
+        assert np.allclose(xd[:4], lam * x[:4] + g, rtol=1e-13, atol=1e-12)
+        assert np.all(xd[4:] == 0.0)  # the separated-flow states are held with dynamic stall off
         assert np.all(lam <= 0.0)  # every state is stable (or frozen)
 
 
@@ -139,7 +140,9 @@ def test_full_circle_sweep_is_continuous_and_bounded():
         assert np.all(np.isfinite(y)), name
         assert np.max(np.abs(y)) <= bound, name
         assert np.max(np.abs(np.diff(y))) <= 0.025, name
-    assert np.all(np.isfinite(h.states)) and np.max(np.abs(h.states[:, :2])) < 5.0
+    # |xi_j| <= max |a_in| / (b_j beta^2): at 50 m/s (M = 0.147) b1 = 0.092 between the rows M = 0 (Jones,
+    # 0.0455) and 0.3 (Beddoes, 0.14), |a_in| <= blend_hi: 6.07 (measured 6.069)
+    assert np.all(np.isfinite(h.states)) and np.max(np.abs(h.states[:, :2])) < 6.1
     # the sweep passes through reverse flow: there the loads are the table's
     rev = np.abs(h.alpha) > 150 * D
     assert rev.sum() > 1000
@@ -166,4 +169,4 @@ def test_speed_ramp_through_zero(slope, rate):
         # below the fade speed (1 m/s) the load is at most w_f times its size at 1 m/s
         near = np.abs(np.hypot(UT, slope * UT)) < 0.05
         assert np.max(np.abs(y[near])) <= 0.01 * peak + 1e-9, name
-    assert np.max(np.abs(h.states[:, :2])) <= 0.56 / 0.14 * 1.001
+    assert np.max(np.abs(h.states[:, :2])) <= 0.56 / 0.0455 * 1.001  # the slowest pole: b1 of the M = 0 row

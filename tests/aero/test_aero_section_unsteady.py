@@ -75,6 +75,8 @@ def _theodorsen(k):
 
 
 KS = [0.02, 0.05, 0.1, 0.2, 0.5, 1.0]
+BEDDOES = (0.3, 0.14, 0.7, 0.53)
+"""Beddoes' indicial constants in every row (the default table has them at M >= 0.3 only)."""
 
 
 @pytest.mark.parametrize("k", KS)
@@ -82,8 +84,8 @@ def test_harmonic_pitch_matches_the_model_transfer_function(k):
     # pitch about c/4 at M = 0.05, 0.5 deg: circulatory response alpha_E = C_N^C / C_Na against the state-space
     # model's own transfer function (alpha + q/2) * beta^2 sum A_j b_j / (b_j beta^2 + i k): 0.5 % and 0.3 deg
     M = 0.05
-    H = _harmonic(k, M, make_bl_table())
-    Hm = _model_tf(k, M, 0.3, 0.14, 0.7, 0.53)
+    H = _harmonic(k, M, make_bl_table(indicial=BEDDOES))
+    Hm = _model_tf(k, M, *BEDDOES)
     assert abs(H / Hm) == pytest.approx(1.0, abs=0.005)
     assert math.degrees(np.angle(H / Hm)) == pytest.approx(0.0, abs=0.3)
 
@@ -103,8 +105,9 @@ def test_jones_indicial_option_matches_theodorsen(k):
                                            (1.0, 0.668, -53.8)])
 def test_default_beddoes_fit_departs_from_theodorsen_as_documented(k, mag, phase):
     # Beddoes' compressible fit (theory.md 3.3) has phi(0) = 0, not Wagner's 1/2: its circulatory response
-    # lags C(k) increasingly with k.  docs/aerodynamics.md quotes these numbers; this keeps them true.
-    H = _harmonic(k, 0.05, make_bl_table())
+    # lags C(k) increasingly with k.  docs/aerodynamics.md quotes these numbers; this keeps them true.  (Why the
+    # default table has Jones' fit in its M = 0 row.)
+    H = _harmonic(k, 0.05, make_bl_table(indicial=BEDDOES))
     r = H / (_theodorsen(k) * (1 + 1j * k))
     assert abs(r) == pytest.approx(mag, abs=0.005)
     assert math.degrees(np.angle(r)) == pytest.approx(phase, abs=0.3)
@@ -112,7 +115,8 @@ def test_default_beddoes_fit_departs_from_theodorsen_as_documented(k, mag, phase
 
 def test_exponential_update_is_second_order_for_varying_speed():
     # V(t) = 60 + 30 sin, alpha and pitch rate varying: the first-order-hold exponential update converges at
-    # second order (error ratio ~4 per halving) toward a 64x finer reference
+    # second order (error ratio ~4 per halving) toward a 64x finer reference (measured 0.0119, 0.0033, 0.00084:
+    # ratios 3.6, 3.9)
     T = 0.2
 
     def run(n):
@@ -126,5 +130,5 @@ def test_exponential_update_is_second_order_for_varying_speed():
     for n in (100, 200, 400):
         h = run(n)
         errs.append(np.max(np.abs(h.C_N - ref.C_N[:: 6400 // n])))
-    assert errs[0] < 5e-3
-    assert errs[0] / errs[1] > 3.5 and errs[1] / errs[2] > 3.5
+    assert errs[0] < 0.02
+    assert errs[0] / errs[1] > 3.4 and errs[1] / errs[2] > 3.7

@@ -32,8 +32,8 @@ import numpy as np
 from .airfoil import airfoil_model
 from .bl_constants import DEFAULT_TIME_CONSTANT_FACTOR
 from .section import (
-    DEFAULT_BLEND_HI, DEFAULT_BLEND_LO, DEFAULT_FADE_SPEED, SectionOptions, effective_angle, section_loads,
-    section_state_coefficients,
+    DEFAULT_BLEND_HI, DEFAULT_BLEND_LO, DEFAULT_FADE_SPEED, N_ATTACHED_STATES, N_SECTION_STATES, SectionOptions,
+    effective_angle, section_loads, section_state_coefficients, separated_flow_coefficients,
 )
 from .tables import AirfoilTable, naca0012
 
@@ -42,12 +42,37 @@ __all__ = ["SectionHistory", "HarmonicPitch", "run_section", "run_section_uv", "
 
 
 @numba.njit(cache=True)
+def _exponential_step(x0, lam0, lam1, g0, g1, h):
+    """x(t + h) of x' = lam x + g, lam at the mean of its end values, g linear between g0 and g1 (docstring)."""
+    lam = 0.5 * (lam0 + lam1)
+    z = lam * h
+    if abs(z) < 1e-6:
+        E = 1.0 + z * (1.0 + 0.5 * z)
+        phi1 = h * (1.0 + z * (0.5 + z / 6.0))
+        phi2 = h * (0.5 + z * (1.0 / 6.0 + z / 24.0))
+    else:
+        E = math.exp(z)
+        phi1 = (E - 1.0) / lam
+        phi2 = (E - 1.0 - z) / (lam * z)
+    return E * x0 + g0 * phi1 + (g1 - g0) * phi2
+
+
+@numba.njit(cache=True)
+def _separated_forcing(U_T, U_P, rate, chord, rho, a_sound, airfoil, opts, x, lam, g, xdot):
+    """lam[4:8] and g[4:8] = xdot - lam x of the separated-flow states at the states x."""
+    section_loads(U_T, U_P, rate, chord, rho, a_sound, airfoil, opts, x, xdot)
+    separated_flow_coefficients(U_T, U_P, rate, chord, a_sound, airfoil, opts, x, lam)
+    for k in range(N_ATTACHED_STATES, N_SECTION_STATES):
+        g[k] = xdot[k] - lam[k] * x[k]
+
+
+@numba.njit(cache=True)
 def integrate_section_history(t, U_T, U_P, pitch_rate, chord, rho, a_sound, x0, airfoil, opts, work, states_out,
                               sec_out, alpha_E_out):
-    """Exact exponential (first-order-hold) integration of the section states over the samples t (module doc).
+    """Exponential (first-order-hold) integration of the section states over the samples t (module docstring).
 
-    airfoil: ``Airfoil``; opts: ``SectionOptions``; work (5, 4) scratch; states_out (n, 4); sec_out (n, 8) =
-    (F_N, F_C, M, alpha, V, C_N, C_C, C_M); alpha_E_out (n,).
+    airfoil: ``Airfoil``; opts: ``SectionOptions``; work (5, N_SECTION_STATES) scratch; states_out
+    (n, N_SECTION_STATES); sec_out (n, 8) = (F_N, F_C, M, alpha, V, C_N, C_C, C_M); alpha_E_out (n,).
     """
     n = t.shape[0]
     lam0 = work[0]
@@ -55,37 +80,42 @@ def integrate_section_history(t, U_T, U_P, pitch_rate, chord, rho, a_sound, x0, 
     lam1 = work[2]
     g1 = work[3]
     xdot = work[4]
-    for k in range(4):
+    for k in range(N_SECTION_STATES):
         states_out[0, k] = x0[k]
     section_state_coefficients(U_T[0], U_P[0], pitch_rate[0], chord, a_sound, airfoil, opts, lam0, g0)
+    _separated_forcing(U_T[0], U_P[0], pitch_rate[0], chord, rho, a_sound, airfoil, opts, states_out[0], lam0, g0,
+                       xdot)
     r = section_loads(U_T[0], U_P[0], pitch_rate[0], chord, rho, a_sound, airfoil, opts, states_out[0], xdot)
     for m in range(8):
         sec_out[0, m] = r[m]
     alpha_E_out[0] = effective_angle(U_T[0], U_P[0], pitch_rate[0], chord, a_sound, airfoil, opts, states_out[0])
     for i in range(n - 1):
         h = t[i + 1] - t[i]
+        x = states_out[i + 1]
+        for k in range(N_SECTION_STATES):
+            x[k] = states_out[i, k]
         section_state_coefficients(U_T[i + 1], U_P[i + 1], pitch_rate[i + 1], chord, a_sound, airfoil, opts, lam1,
                                    g1)
-        for k in range(4):
-            lam = 0.5 * (lam0[k] + lam1[k])
-            z = lam * h
-            if abs(z) < 1e-6:
-                E = 1.0 + z * (1.0 + 0.5 * z)
-                phi1 = h * (1.0 + z * (0.5 + z / 6.0))
-                phi2 = h * (0.5 + z * (1.0 / 6.0 + z / 24.0))
-            else:
-                E = math.exp(z)
-                phi1 = (E - 1.0) / lam
-                phi2 = (E - 1.0 - z) / (lam * z)
-            states_out[i + 1, k] = E * states_out[i, k] + g0[k] * phi1 + (g1[k] - g0[k]) * phi2
+        for k in range(N_ATTACHED_STATES):
+            x[k] = _exponential_step(states_out[i, k], lam0[k], lam1[k], g0[k], g1[k], h)
+        # the separated-flow states in cascade, each forced by the states already advanced (dynamic_stall.py):
+        # C_N' and tau_v by the attached ones, then 1 - f'' by C_N', then the vortex lift by f''
+        if opts.dynamic_stall > 0.0:
+            for group in range(3):
+                _separated_forcing(U_T[i + 1], U_P[i + 1], pitch_rate[i + 1], chord, rho, a_sound, airfoil, opts, x,
+                                   lam1, g1, xdot)
+                for k in ((4, 7), (5, 5), (6, 6))[group]:
+                    x[k] = _exponential_step(states_out[i, k], lam0[k], lam1[k], g0[k], g1[k], h)
+            _separated_forcing(U_T[i + 1], U_P[i + 1], pitch_rate[i + 1], chord, rho, a_sound, airfoil, opts, x,
+                               lam1, g1, xdot)
+        for k in range(N_SECTION_STATES):
             lam0[k] = lam1[k]
             g0[k] = g1[k]
-        r = section_loads(U_T[i + 1], U_P[i + 1], pitch_rate[i + 1], chord, rho, a_sound, airfoil, opts,
-                          states_out[i + 1], xdot)
+        r = section_loads(U_T[i + 1], U_P[i + 1], pitch_rate[i + 1], chord, rho, a_sound, airfoil, opts, x, xdot)
         for m in range(8):
             sec_out[i + 1, m] = r[m]
         alpha_E_out[i + 1] = effective_angle(U_T[i + 1], U_P[i + 1], pitch_rate[i + 1], chord, a_sound, airfoil,
-                                             opts, states_out[i + 1])
+                                             opts, x)
 
 
 @dataclass(frozen=True)
@@ -101,7 +131,7 @@ class SectionHistory:
     C_L: np.ndarray
     C_D: np.ndarray
     alpha_E: np.ndarray
-    states: np.ndarray  # (n, 4): xi1, xi2, x3, eta4 (section.py)
+    states: np.ndarray  # (n, 8): xi1, xi2, x3, eta4 (section.py), C_N', 1 - f'', C_N^v, tau_v (dynamic_stall.py)
     F_N: np.ndarray
     F_C: np.ndarray
     M: np.ndarray
@@ -137,7 +167,8 @@ def harmonic_pitch(mean, amplitude, k, mach, chord, cycles=6, points_per_cycle=4
 
 def _options(options):
     opts = dict(tc_factor=DEFAULT_TIME_CONSTANT_FACTOR, fade_speed=DEFAULT_FADE_SPEED, blend_lo=DEFAULT_BLEND_LO,
-                blend_hi=DEFAULT_BLEND_HI, bl_table=None, constants="auto", table=None, x0=None)
+                blend_hi=DEFAULT_BLEND_HI, dynamic_stall=False, bl_table=None, constants="auto", table=None,
+                x0=None)
     if "time_constant_factor" in options:  # the long name of tc_factor
         if "tc_factor" in options:
             raise TypeError("give tc_factor or time_constant_factor, not both")
@@ -168,11 +199,17 @@ def run_section_uv(t, U_T, U_P, chord, a_sound=340.3, rho=1.225, pitch_rate=0.0,
     U_P = np.ascontiguousarray(np.broadcast_to(np.asarray(U_P, dtype=np.float64), (n,)))
     rate = np.ascontiguousarray(np.broadcast_to(np.asarray(pitch_rate, dtype=np.float64), (n,)))
     o, airfoil, section = _options(options)
-    x0 = np.zeros(4) if o["x0"] is None else np.ascontiguousarray(o["x0"], dtype=np.float64).reshape(4)
-    states = np.empty((n, 4))
+    ns = N_SECTION_STATES
+    x0 = np.zeros(ns)
+    if o["x0"] is not None:  # the four attached states alone are accepted (the others then start at 0)
+        given = np.ascontiguousarray(o["x0"], dtype=np.float64).ravel()
+        if given.size not in (N_ATTACHED_STATES, ns):
+            raise ValueError(f"x0: expected {N_ATTACHED_STATES} or {ns} states, got {given.size}")
+        x0[:given.size] = given
+    states = np.empty((n, ns))
     sec = np.empty((n, 8))
     aE = np.empty(n)
-    work = np.zeros((5, 4))
+    work = np.zeros((5, ns))
     integrate_section_history(t, U_T, U_P, rate, float(chord), float(rho), float(a_sound), x0, airfoil, section,
                               work, states, sec, aE)
     alpha = sec[:, 3]

@@ -86,8 +86,12 @@ from collections import namedtuple
 import numba
 
 from .bl_constants import (
-    COL_A1, COL_A2, COL_ALPHA0, COL_ALPHA1, COL_B1, COL_B2, COL_CD0, COL_CM0, COL_CNA0, COL_ETA, COL_K0, COL_K1,
-    COL_K2, COL_S1, COL_S2, DEFAULT_TIME_CONSTANT_FACTOR, bl_bracket,
+    COL_A1, COL_A2, COL_ALPHA0, COL_ALPHA1, COL_B1, COL_B2, COL_CD0, COL_CM0, COL_CN1, COL_CNA0, COL_DALPHA1, COL_DF,
+    COL_ETA, COL_K0, COL_K1, COL_K2, COL_KI, COL_S1, COL_S2, COL_TF, COL_TP, COL_TV, COL_TVL,
+    DEFAULT_TIME_CONSTANT_FACTOR, bl_bracket,
+)
+from .dynamic_stall import (
+    N_SEPARATED_STATES, kirchhoff_separation_point, separated_flow, separated_flow_decay_rates,
 )
 from .tables import table_lookup
 
@@ -95,7 +99,14 @@ __all__ = [
     "M_MAX", "V_EPS", "DEFAULT_FADE_SPEED", "DEFAULT_BLEND_LO", "DEFAULT_BLEND_HI", "SectionOptions",
     "DEFAULT_SECTION_OPTIONS", "section_loads", "section_state_coefficients", "effective_angle",
     "kirchhoff_separation_point", "smoothstep", "attached_range_input", "leishman_nguyen_time_constants",
+    "N_SECTION_STATES", "N_ATTACHED_STATES", "separated_flow_coefficients",
 ]
+
+N_ATTACHED_STATES = 4
+"""xi1, xi2, x3, eta4 (item 2)."""
+N_SECTION_STATES = N_ATTACHED_STATES + N_SEPARATED_STATES
+"""States per section, the count the layout reads: the attached four, then dynamic_stall.py's four (held at 0
+when ``SectionOptions.dynamic_stall`` is 0)."""
 
 M_MAX = 0.95
 """Mach clamp for beta_M and the compressibility factors."""
@@ -108,12 +119,14 @@ with the loads (module docstring, item 6)."""
 DEFAULT_BLEND_LO = math.radians(22.0)
 DEFAULT_BLEND_HI = math.radians(32.0)
 
-SectionOptions = namedtuple("SectionOptions", ["tc_factor", "fade_speed", "blend_lo", "blend_hi"])
+SectionOptions = namedtuple("SectionOptions", ["tc_factor", "fade_speed", "blend_lo", "blend_hi", "dynamic_stall"],
+                            defaults=(0.0,))
 """Model settings of the section kernels (floats): tc_factor (factor on K_a T_I and K_q T_I), fade_speed (m/s),
-blend_lo, blend_hi (rad).  Module docstring, items 1, 2, 5 and 6."""
+blend_lo, blend_hi (rad), dynamic_stall (0: the four-state model with static Kirchhoff stall, the paper's;
+1: Leishman-Beddoes 1989 separated flow and vortex, item 4b).  Module docstring, items 1, 2, 4, 5 and 6."""
 
 DEFAULT_SECTION_OPTIONS = SectionOptions(DEFAULT_TIME_CONSTANT_FACTOR, DEFAULT_FADE_SPEED, DEFAULT_BLEND_LO,
-                                         DEFAULT_BLEND_HI)
+                                         DEFAULT_BLEND_HI, 0.0)
 
 _HALF_PI = 0.5 * math.pi
 _AB34 = 1.5 * 0.25 - 0.5 * 0.1
@@ -129,14 +142,6 @@ def smoothstep(t):
     if t >= 1.0:
         return 1.0
     return t * t * (3.0 - 2.0 * t)
-
-
-@numba.njit(cache=True, _nrt=False)
-def kirchhoff_separation_point(a_abs, alpha1, S1, S2):
-    """Separation point f(|alpha|) of theory.md 3.4 (Leishman & Beddoes 1989 exponential fit)."""
-    if a_abs <= alpha1:
-        return 1.0 - 0.3 * math.exp((a_abs - alpha1) / S1)
-    return 0.04 + 0.66 * math.exp((alpha1 - a_abs) / S2)
 
 
 @numba.njit(cache=True, _nrt=False)
@@ -195,7 +200,7 @@ def _state_equation(U_T, U_P, pitch_rate, chord, a_sound, bl_table, tc_factor, f
     # 1/T_a = [(1-M) + pi beta M^2 (A1 b1 + A2 b2)] a / (k_tc c), likewise 1/T_q with 2 pi
     s = math.pi * beta * M * M * (A1 * b1 + A2 * b2)
     inv_c = 1.0 / chord
-    inv_tcTI = a_sound * inv_c / tc_factor
+    inv_tcTI = a_sound * inv_c / (tc_factor * _mach_interp(bl_table, i, t, COL_KI))
     a_in, r_in, tau = attached_range_input(alpha, pitch_rate, blend_hi)
     if V < fade_speed:
         wf = smoothstep(V / fade_speed)
@@ -245,22 +250,68 @@ def effective_angle(U_T, U_P, pitch_rate, chord, a_sound, airfoil, opts, x):
 
 
 @numba.njit(cache=True, _nrt=False)
+def _unsteady_loads(bl_table, i, t, chord, rho, a_sound, V, inv_V, inv_c, M, beta2, beta, A1, b1, A2, b2, a_in,
+                    r_in, wf, l3, d3, d4, qc, ca, sa, dyn_stall, x, xdot):
+    """(F_N, F_C, M) of items 3, 4 (and 4b with dyn_stall): the Beddoes-Leishman branch before the blend.
+    Writes xdot[4:8] when dyn_stall (separated-flow states, dynamic_stall.py)."""
+    cna = _mach_interp(bl_table, i, t, COL_CNA0) / beta
+    alpha1 = _mach_interp(bl_table, i, t, COL_ALPHA1)
+    S1 = _mach_interp(bl_table, i, t, COL_S1)
+    S2 = _mach_interp(bl_table, i, t, COL_S2)
+    K0 = _mach_interp(bl_table, i, t, COL_K0)
+    K1 = _mach_interp(bl_table, i, t, COL_K1)
+    K2 = _mach_interp(bl_table, i, t, COL_K2)
+    eta = _mach_interp(bl_table, i, t, COL_ETA)
+    cd0 = _mach_interp(bl_table, i, t, COL_CD0)
+    cm0 = _mach_interp(bl_table, i, t, COL_CM0)
+    alpha0 = _mach_interp(bl_table, i, t, COL_ALPHA0)
+    A0 = 1.0 - A1 - A2
+    alpha_E = A0 * (a_in + 0.5 * r_in * chord * inv_V) + beta2 * (A1 * b1 * x[0] + A2 * b2 * x[1])
+    a_c = alpha_E - alpha0  # circulatory angle, from zero lift (== alpha_E exactly when alpha0 = 0)
+    FNa = 2.0 * rho * a_sound * V * chord * d3
+    FNq = 0.5 * rho * a_sound * chord * chord * d4
+    CNv = 0.0
+    x_v = 0.0
+    if dyn_stall:
+        # alpha_E' from the states' rates; the direct part's alpha_dot ~ x3'/T_a (item 4, impulsive moment)
+        a_rate = A0 * (-l3) * d3 + beta2 * (A1 * b1 * xdot[0] + A2 * b2 * xdot[1])
+        f, kf, sf, CNv, x_v = separated_flow(
+            a_c, a_rate, cna * a_c + (FNa + FNq) / qc, cna, 2.0 * V * inv_c, wf, x, xdot, alpha1,
+            _mach_interp(bl_table, i, t, COL_DALPHA1), S1, S2,
+            _mach_interp(bl_table, i, t, COL_TP), _mach_interp(bl_table, i, t, COL_TF),
+            _mach_interp(bl_table, i, t, COL_CN1), _mach_interp(bl_table, i, t, COL_TV),
+            _mach_interp(bl_table, i, t, COL_TVL), _mach_interp(bl_table, i, t, COL_DF))
+    else:
+        f = kirchhoff_separation_point(abs(a_c), alpha1, S1, S2)
+        sf = math.sqrt(f)
+        kf = 0.25 * (1.0 + sf) * (1.0 + sf)
+    CNf = cna * kf * a_c
+    CCf = eta * cna * a_c * alpha_E * sf
+    CMf = (K0 + K1 * (1.0 - f) + K2 * math.sin(math.pi * f * f)) * CNf + cm0 - x_v * CNv
+    FN = qc * (CNf + CNv + cd0 * sa) + FNa + FNq
+    FC = qc * (CCf - cd0 * ca)
+    # impulsive alpha moment: quasi-steady value of Leishman & Beddoes' moment indicial function,
+    # -(A3 b3 + A4 b4) K_aM (c/V) alpha_dot, with alpha_dot -> x3'/T_a (module docstring, item 4)
+    KaM = 1.0 / (1.0 - M)
+    c3 = chord * chord * chord
+    MM = (qc * chord * CMf - 0.5 * _AB34 * rho * V * c3 * KaM * (-l3) * d3 - (7.0 / 12.0) * chord * FNq
+          - rho * V * c3 * cna * r_in * (1.0 / 32.0))
+    return FN, FC, MM
+
+
+@numba.njit(cache=True, _nrt=False)
 def section_loads(U_T, U_P, pitch_rate, chord, rho, a_sound, airfoil, opts, x, xdot):
-    """Unsteady section loads (module docstring).  Writes xdot (4,); returns
+    """Unsteady section loads (module docstring).  Writes xdot (N_SECTION_STATES,); returns
     (F_N [N/m], F_C [N/m], M [N m/m], alpha [rad], V [m/s], C_N, C_C, C_M)."""
     bl_table = airfoil.bl
     blend_lo = opts.blend_lo
     blend_hi = opts.blend_hi
     V2 = U_T * U_T + U_P * U_P
     if not (V2 > V_EPS * V_EPS):
-        if V2 <= V_EPS * V_EPS:  # still air: zeros, states held
-            for k in range(4):
-                xdot[k] = 0.0
-            return 0.0, 0.0, 0.0, 0.0, math.sqrt(V2), 0.0, 0.0, 0.0
-        nan = math.nan  # NaN in, NaN out (never hidden by the comparisons below)
-        for k in range(4):
-            xdot[k] = nan
-        return nan, nan, nan, nan, nan, nan, nan, nan
+        held = 0.0 if V2 <= V_EPS * V_EPS else math.nan  # still air: zeros, states held; NaN in, NaN out
+        for k in range(N_SECTION_STATES):
+            xdot[k] = held
+        return held, held, held, held, math.sqrt(V2) if held == 0.0 else held, held, held, held
     (V, inv_V, alpha, M, beta2, beta, i, t, A1, b1, A2, b2, a_in, r_in, wf, wh, l1, l2, l3, l4, g12,
      inv_c) = _state_equation(U_T, U_P, pitch_rate, chord, a_sound, bl_table, opts.tc_factor, opts.fade_speed,
                               blend_hi)
@@ -270,6 +321,10 @@ def section_loads(U_T, U_P, pitch_rate, chord, rho, a_sound, airfoil, opts, x, x
     xdot[1] = wf * (l2 * x[1] + g12)
     xdot[2] = wh * d3
     xdot[3] = wh * d4
+    dyn_stall = opts.dynamic_stall > 0.0
+    if not dyn_stall:
+        for k in range(N_ATTACHED_STATES, N_SECTION_STATES):
+            xdot[k] = 0.0
 
     ca = U_T * inv_V
     sa = U_P * inv_V
@@ -287,37 +342,9 @@ def section_loads(U_T, U_P, pitch_rate, chord, rho, a_sound, airfoil, opts, x, x
     FN = 0.0
     FC = 0.0
     MM = 0.0
-    if w < 1.0:
-        cna = _mach_interp(bl_table, i, t, COL_CNA0) / beta
-        alpha1 = _mach_interp(bl_table, i, t, COL_ALPHA1)
-        S1 = _mach_interp(bl_table, i, t, COL_S1)
-        S2 = _mach_interp(bl_table, i, t, COL_S2)
-        K0 = _mach_interp(bl_table, i, t, COL_K0)
-        K1 = _mach_interp(bl_table, i, t, COL_K1)
-        K2 = _mach_interp(bl_table, i, t, COL_K2)
-        eta = _mach_interp(bl_table, i, t, COL_ETA)
-        cd0 = _mach_interp(bl_table, i, t, COL_CD0)
-        cm0 = _mach_interp(bl_table, i, t, COL_CM0)
-        alpha0 = _mach_interp(bl_table, i, t, COL_ALPHA0)
-        alpha_E = ((1.0 - A1 - A2) * (a_in + 0.5 * r_in * chord * inv_V)
-                   + beta2 * (A1 * b1 * x[0] + A2 * b2 * x[1]))
-        a_c = alpha_E - alpha0  # circulatory angle, from zero lift (== alpha_E exactly when alpha0 = 0)
-        f = kirchhoff_separation_point(abs(a_c), alpha1, S1, S2)
-        sf = math.sqrt(f)
-        kf = 0.25 * (1.0 + sf) * (1.0 + sf)
-        CNf = cna * kf * a_c
-        CCf = eta * cna * a_c * alpha_E * sf
-        CMf = (K0 + K1 * (1.0 - f) + K2 * math.sin(math.pi * f * f)) * CNf + cm0
-        FNa = 2.0 * rho * a_sound * V * chord * d3
-        FNq = 0.5 * rho * a_sound * chord * chord * d4
-        FN = qc * (CNf + cd0 * sa) + FNa + FNq
-        FC = qc * (CCf - cd0 * ca)
-        # impulsive alpha moment: quasi-steady value of Leishman & Beddoes' moment indicial function,
-        # -(A3 b3 + A4 b4) K_aM (c/V) alpha_dot, with alpha_dot -> x3'/T_a (module docstring, item 4)
-        KaM = 1.0 / (1.0 - M)
-        c3 = chord * chord * chord
-        MM = (qc * chord * CMf - 0.5 * _AB34 * rho * V * c3 * KaM * (-l3) * d3 - (7.0 / 12.0) * chord * FNq
-              - rho * V * c3 * cna * r_in * (1.0 / 32.0))
+    if w < 1.0 or dyn_stall:  # the separated-flow states evolve beyond the blend too
+        FN, FC, MM = _unsteady_loads(bl_table, i, t, chord, rho, a_sound, V, inv_V, inv_c, M, beta2, beta, A1, b1,
+                                     A2, b2, a_in, r_in, wf, l3, d3, d4, qc, ca, sa, dyn_stall, x, xdot)
     if w > 0.0:
         cl, cd, cm = table_lookup(alpha, M, airfoil.alpha, airfoil.mach, airfoil.cl, airfoil.cd, airfoil.cm)
         FNt = qc * (cl * ca + cd * sa)
@@ -331,3 +358,27 @@ def section_loads(U_T, U_P, pitch_rate, chord, rho, a_sound, airfoil, opts, x, x
     MM *= wf
     inv_qc = 1.0 / qc
     return FN, FC, MM, alpha, V, FN * inv_qc, FC * inv_qc, MM * inv_qc * inv_c
+
+
+@numba.njit(cache=True, _nrt=False)
+def separated_flow_coefficients(U_T, U_P, pitch_rate, chord, a_sound, airfoil, opts, x, lam):
+    """Write lam[4:8], the decay rates (1/s) of the separated-flow states at the states x (0 when
+    ``opts.dynamic_stall`` is 0 or V <= V_EPS): x_i' = lam_i x_i + g_i with g_i = xdot_i - lam_i x_i.  Used by the
+    driver's exponential update of those states (aero/driver.py)."""
+    for k in range(N_ATTACHED_STATES, N_SECTION_STATES):
+        lam[k] = 0.0
+    if not (U_T * U_T + U_P * U_P > V_EPS * V_EPS) or not opts.dynamic_stall > 0.0:
+        return
+    (V, inv_V, alpha, M, beta2, beta, i, t, A1, b1, A2, b2, a_in, r_in, wf, wh, l1, l2, l3, l4, g12,
+     inv_c) = _state_equation(U_T, U_P, pitch_rate, chord, a_sound, airfoil.bl, opts.tc_factor, opts.fade_speed,
+                              opts.blend_hi)
+    bl = airfoil.bl
+    l5, l6, l7, l8, stalled, passed, f_lag = separated_flow_decay_rates(
+        2.0 * V * inv_c, wf, x, _mach_interp(bl, i, t, COL_CNA0) / beta, _mach_interp(bl, i, t, COL_ALPHA1),
+        _mach_interp(bl, i, t, COL_DALPHA1), _mach_interp(bl, i, t, COL_S1), _mach_interp(bl, i, t, COL_S2), _mach_interp(bl, i, t, COL_TP),
+        _mach_interp(bl, i, t, COL_TF), _mach_interp(bl, i, t, COL_CN1), _mach_interp(bl, i, t, COL_TV),
+        _mach_interp(bl, i, t, COL_TVL))
+    lam[4] = l5
+    lam[5] = l6
+    lam[6] = l7
+    lam[7] = l8
