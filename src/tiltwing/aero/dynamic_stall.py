@@ -120,7 +120,7 @@ def separated_flow(a_c, a_c_rate, C_NP, C_Na, s_dot, w_f, x, xdot, alpha1, dalph
     d6 = l6 * (x[5] - (1.0 - f_lag))
     xdot[5] = d6
     d7 = l7 * x[6]
-    if stalled and not passed:
+    if stalled and not passed and a_c * a_c_rate > 0.0:
         dK_N = -(1.0 + sq) / (4.0 * sq) * d6
         d7 += C_Na * (a_c_rate * (1.0 - K_N) - a_c * dK_N)
     xdot[6] = d7
