@@ -98,7 +98,7 @@ def table_all(options_sets):
 def fitted_constants():
     """The Beddoes-Leishman constants fitted to the packaged Re = 5e6 table beside the tabulated M = 0.3 set."""
     r = bl_fit_report(naca0012())[0]
-    t = make_bl_table()[0]
+    t = make_bl_table()[1]  # the M = 0.3 row (row 0 is the low-Mach row)
     d = math.degrees
     return "\n".join([
         "constants fitted to the packaged NACA 0012 (Re = 5e6, M = 0 row) | tabulated (M = 0.3)",
