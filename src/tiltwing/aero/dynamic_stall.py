@@ -16,9 +16,10 @@ all 0 for attached flow at rest, so a zero initial state is a valid one):
     C_N^P = C_N^C + C_N^I     the attached (potential) normal force: circulatory + impulsive (section.py)
     alpha_f = x5 / C_Na       the angle that the lagged pressure corresponds to (from the zero-lift angle)
     f' = f(|alpha_f|)         Kirchhoff separation point, exponential fit (alpha1, S1, S2); while the flow
-                              reattaches (f(|alpha_f|) > f'') f' = max(f(|alpha_f|; alpha1 - dalpha1), f''):
-                              the break angle lowered by dalpha1 (Leishman & Beddoes 1989), so that the
-                              reattachment starts later on the way down but the steady state is the static f
+                              reattaches (f(|alpha_f|) > f'') while |alpha_E| falls,
+                              f' = max(f(|alpha_f|; alpha1 - dalpha1), f''): the break angle lowered by dalpha1
+                              (Leishman & Beddoes 1989), so the reattachment starts later on the way down; at a
+                              held angle the steady state is the static f
     stalled: |x5| > C_N1      leading-edge separation criterion (Beddoes' critical C_N')
     vortex passed: x8 > T_vl
     T_f' = T_f / 2 separating while stalled, T_f separating otherwise; reattaching: 4 T_f while stalled with the
@@ -55,6 +56,8 @@ N_SEPARATED_STATES = 4
 """x5..x8 of the module docstring, after section.py's four attached-flow states."""
 VORTEX_CP_TRAVEL = 0.20
 """Fraction of chord the vortex centre of pressure travels aft of c/4, times 2 (Leishman & Beddoes 1989)."""
+UNLOADING_RATE = 1e-6
+"""rad per semichord: |alpha_E| falls faster than this for the reattachment offset dalpha1 (not round-off)."""
 _F_MIN = 1e-3
 """Floor on f'' for sqrt and its inverse (the Kirchhoff fit's own floor is 0.04)."""
 
@@ -68,27 +71,24 @@ def kirchhoff_separation_point(a_abs, alpha1, S1, S2):
 
 
 @numba.njit(cache=True, _nrt=False)
-def separated_flow_decay_rates(s_dot, w_f, x, C_Na, alpha1, dalpha1, S1, S2, T_p, T_f, C_N1, T_v, T_vl):
-    """(l5, l6, l7, l8, stalled, passed, f'): the decay rates (1/s, <= 0) of x5..x8 at the states x --
-    x_i' = l_i x_i + forcing -- and the separation point f' = f(|alpha_f|) (module docstring)."""
+def separated_flow_decay_rates(s_dot, w_f, x, C_Na, alpha1, S1, S2, T_p, T_f, C_N1, T_v, T_vl):
+    """(l5, l6, l7, l8, stalled, passed, f', separating): the decay rates (1/s, <= 0) of x5..x8 at the states x
+    -- x_i' = l_i x_i + forcing -- the separation point f' = f(|alpha_f|) and whether the flow separates
+    further (module docstring)."""
     x5 = x[4]
     stalled = abs(x5) > C_N1
     passed = x[7] > T_vl
-    a_f = abs(x5) / C_Na
-    f_lag = kirchhoff_separation_point(a_f, alpha1, S1, S2)
+    f_lag = kirchhoff_separation_point(abs(x5) / C_Na, alpha1, S1, S2)
     rate = w_f * s_dot
-    if (1.0 - f_lag) > x[5]:  # separating: faster once the leading edge has separated
+    separating = (1.0 - f_lag) > x[5]
+    if separating:  # faster once the leading edge has separated
         tf = 0.5 * T_f if stalled else T_f
-        return (-rate / T_p, -rate / tf, _vortex_decay(rate, T_v, passed), 0.0 if stalled else -rate, stalled,
-                passed, f_lag)
-    # reattaching: toward the separation point of a break angle lowered by dalpha1, never separating further
-    f_lag = max(kirchhoff_separation_point(a_f, alpha1 - dalpha1, S1, S2), 1.0 - x[5])
-    if stalled:  # reattaching against a shed vortex: slower while it sits on the airfoil
+    elif stalled:  # reattaching against a shed vortex: slower while it sits on the airfoil
         tf = T_f if passed else 4.0 * T_f
     else:  # reattaching below the critical C_N'
         tf = 2.0 * T_f
     return (-rate / T_p, -rate / tf, _vortex_decay(rate, T_v, passed), 0.0 if stalled else -rate, stalled, passed,
-            f_lag)
+            f_lag, separating)
 
 
 @numba.njit(cache=True, _nrt=False)
@@ -107,8 +107,13 @@ def separated_flow(a_c, a_c_rate, C_NP, C_Na, s_dot, w_f, x, xdot, alpha1, dalph
     """
     x5 = x[4]
     tau_v = x[7]
-    l5, l6, l7, l8, stalled, passed, f_lag = separated_flow_decay_rates(s_dot, w_f, x, C_Na, alpha1, dalpha1, S1,
-                                                                        S2, T_p, T_f, C_N1, T_v, T_vl)
+    l5, l6, l7, l8, stalled, passed, f_lag, separating = separated_flow_decay_rates(
+        s_dot, w_f, x, C_Na, alpha1, S1, S2, T_p, T_f, C_N1, T_v, T_vl)
+    falling = -a_c_rate if a_c >= 0.0 else a_c_rate  # rate at which |alpha_E - alpha0| decreases
+    if not separating and falling > UNLOADING_RATE * s_dot:
+        # reattaching while the angle falls: toward the separation point of a break angle lowered by dalpha1,
+        # never separating further (at a held angle the target is the static f again)
+        f_lag = max(kirchhoff_separation_point(abs(x5) / C_Na, alpha1 - dalpha1, S1, S2), 1.0 - x[5])
     fpp = 1.0 - x[5]
     if fpp < _F_MIN:
         fpp = _F_MIN

@@ -373,9 +373,9 @@ def separated_flow_coefficients(U_T, U_P, pitch_rate, chord, a_sound, airfoil, o
      inv_c) = _state_equation(U_T, U_P, pitch_rate, chord, a_sound, airfoil.bl, opts.tc_factor, opts.fade_speed,
                               opts.blend_hi)
     bl = airfoil.bl
-    l5, l6, l7, l8, stalled, passed, f_lag = separated_flow_decay_rates(
+    l5, l6, l7, l8, stalled, passed, f_lag, separating = separated_flow_decay_rates(
         2.0 * V * inv_c, wf, x, _mach_interp(bl, i, t, COL_CNA0) / beta, _mach_interp(bl, i, t, COL_ALPHA1),
-        _mach_interp(bl, i, t, COL_DALPHA1), _mach_interp(bl, i, t, COL_S1), _mach_interp(bl, i, t, COL_S2), _mach_interp(bl, i, t, COL_TP),
+        _mach_interp(bl, i, t, COL_S1), _mach_interp(bl, i, t, COL_S2), _mach_interp(bl, i, t, COL_TP),
         _mach_interp(bl, i, t, COL_TF), _mach_interp(bl, i, t, COL_CN1), _mach_interp(bl, i, t, COL_TV),
         _mach_interp(bl, i, t, COL_TVL))
     lam[4] = l5
