@@ -3,9 +3,11 @@
     .venv/bin/python benchmarks/bench_aero.py [--no-write]
 
 Times ``blade_element_loads`` inside a compiled loop (the way the simulator's right-hand side calls it), after
-warm-up, in 7 batches of 20000 calls; prints the median microseconds per call, and also the per-call time of a
-call from Python (dispatch overhead included).  Writes the numbers into docs/performance.md under
-"## Aerodynamics kernel" (replacing that section if present, appending it otherwise).
+warm-up, in 7 batches of 20000 calls, for the four-state model (the default) and with dynamic stall on
+(``SectionOptions.dynamic_stall = 1``), batches alternating so that both see the same machine load; prints the
+median microseconds per call and their ratio, and also the per-call time of a call from Python (dispatch
+overhead included).  Writes the numbers into docs/performance.md under "## Aerodynamics kernel" (replacing that
+section if present, appending it otherwise).
 
 Flight condition: hover-like, Omega = 40 rad/s, R = 4 m, chord 0.4 m, collective 10 deg at 0.75 R, twist -10 deg
 per span, induced inflow 10 m/s; blades at azimuths 0, 90, 180, 270 deg, states at small nonzero values.
@@ -29,6 +31,7 @@ from tiltwing.aero import (  # noqa: E402
     DEFAULT_SECTION_OPTIONS, BladeKinematics, BladeLoads, RotorSections, airfoil_model, blade_element_loads,
     gauss_points, naca0012,
 )
+from tiltwing.aero.section import N_SECTION_STATES  # noqa: E402
 
 
 @numba.njit(cache=True)
@@ -77,16 +80,29 @@ def setup():
             airfoil_model(naca0012()), DEFAULT_SECTION_OPTIONS, 1.225, 340.3, x, xdot, BladeLoads(F, Mo, sec))
 
 
+def _time(args, n=20000):
+    t0 = time.perf_counter()
+    _repeat(n, *args)
+    return (time.perf_counter() - t0) / n * 1e6
+
+
 def main(write=True):
     args = setup()
+    ds_args = list(args)
+    ds_args[4] = DEFAULT_SECTION_OPTIONS._replace(dynamic_stall=1.0)
+    ds_args[7] = args[7].copy()
+    ds_args[7][..., 5] = 0.0  # attached: f'' = 1 (the separated-flow states C_N', 1 - f'', C_N^v, tau_v)
+    ds_args[7][..., 7] = 0.0
+    ds_args = tuple(ds_args)
     _repeat(10, *args)  # compile / load cache, warm up
-    n = 20000
-    batches = []
+    _repeat(10, *ds_args)
+    batches, ds_batches = [], []
     for _ in range(7):
-        t0 = time.perf_counter()
-        _repeat(n, *args)
-        batches.append((time.perf_counter() - t0) / n * 1e6)
+        batches.append(_time(args))
+        ds_batches.append(_time(ds_args))
     compiled = float(np.median(batches))
+    dynamic = float(np.median(ds_batches))
+    ratio = float(np.median(np.array(ds_batches) / np.array(batches)))
     blade_element_loads(*args)
     py = []
     for _ in range(7):
@@ -98,6 +114,8 @@ def main(write=True):
     from_python = float(np.median(py))
     print(f"blade_element_loads, 4 blades x 8 points: {compiled:.2f} us per call (compiled loop, median of 7), "
           f"{compiled / 32 * 1000:.0f} ns per section; from Python: {from_python:.2f} us per call")
+    print(f"with dynamic stall: {dynamic:.2f} us per call, {ratio:.2f} x the four-state model (median of the 7 "
+          f"batch ratios)")
     if write:
         section = (
             "## Aerodynamics kernel\n\n"
@@ -108,6 +126,8 @@ def main(write=True):
             "| what | us per call |\n|---|---|\n"
             f"| blade_element_loads, compiled loop | {compiled:.2f} |\n"
             f"| per section | {compiled / 32:.3f} |\n"
+            f"| the same with dynamic stall (8 states per section, Leishman-Beddoes 1989) | {dynamic:.2f} "
+            f"({ratio:.2f} x, batches alternating) |\n"
             f"| the same call from Python (Numba dispatch of 10 arguments, 5 of them namedtuples) | "
             f"{from_python:.2f} |\n\n"
             "Target: under 5 us per call (compiled).  The aero kernels are compiled with `_nrt=False` (they "
@@ -125,7 +145,7 @@ def main(write=True):
         else:
             text = text.rstrip() + "\n\n" + section
         path.write_text(text)
-    return compiled, from_python
+    return compiled, dynamic, from_python
 
 
 if __name__ == "__main__":
