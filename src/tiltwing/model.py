@@ -84,7 +84,8 @@ def rotor_group(ac: Aircraft) -> Rotor:
                              weight=np.ascontiguousarray(weights, float))
     airfoil = airfoil_model(load_airfoil(r.airfoil))
     opts = SectionOptions(tc_factor=r.bl_time_constant_factor, fade_speed=r.low_speed_fade_m_s,
-                          blend_lo=r.blend_start_deg * DEG, blend_hi=r.blend_end_deg * DEG)
+                          blend_lo=r.blend_start_deg * DEG, blend_hi=r.blend_end_deg * DEG,
+                          dynamic_stall=1.0 if r.dynamic_stall else 0.0)
     return Rotor(radius=r.radius_m, solidity=r.solidity, lift_slope=lift_slope(airfoil), sections=sections,
                  airfoil=airfoil, section_options=opts, apparent_mass=apparent_mass(r.apparent_mass))
 

@@ -31,12 +31,15 @@ same public codes), time constants in semichords s = 2 V t / c:
     dalpha1  2.1     2.0     1.45    1.0     0.8     deg: alpha1 lowered by this while the flow reattaches
 
 A low-Mach row at M = 0 [ours] (docs/aerodynamics.md 4.2): everything as at M = 0.3 except the indicial
-constants, R.T. Jones' Wagner fit, and the impulsive time-constant factor K_I = pi/(8 * 0.75); between 0 and 0.3
+constants, R.T. Jones' Wagner fit, and the impulsive-load factor K_I = pi/(8 * 0.75) = pi/6; between 0 and 0.3
 the kernel interpolates linearly.  At M = 0.3 and above K_I = 1 (piston theory, Leishman & Nguyen 1990).  Why:
 as M -> 0 the compressible indicial response tends to the incompressible one -- Wagner's function (phi(0) = 1/2)
-and Theodorsen's apparent mass.  The impulsive lift's quasi-steady value is (4/M) T_a alpha_dot =
-4 k_tc K_I K_a (c/V) alpha_dot; with k_tc K_I = pi/8 and K_a -> 1 it is Theodorsen's (pi/2)(c/V) alpha_dot
-(likewise the pitch-rate term, (pi/8) c^2 q_dot / V^2).  With k_tc K_I = 0.75 it is 1.91 times that.
+and Theodorsen's apparent mass.  The impulsive lift K_I (4/M) x3' has the quasi-steady value
+K_I (4/M) T_a alpha_dot = 4 K_I k_tc K_a (c/V) alpha_dot; with K_I k_tc = pi/8 and K_a -> 1 it is Theodorsen's
+(pi/2)(c/V) alpha_dot (likewise the pitch-rate term, (pi/8) c^2 q_dot / V^2).  With K_I = 1 it is 1.91 times
+that.  K_I scales the impulsive loads, not their time constant: as M -> 0 the impulse is what matters (the
+piston value 4/M of the first instant lasts ~ c/a), and the states keep their stiffness (the RK4 step limit of
+config/loading.py is unchanged).
 Below M = 0 nothing; above M = 0.7 the values are held (the kernel clamps the Mach number to the table's ends).
 
 Indicial constants (Leishman & Nguyen 1990; theory.md 3.3) in the rows M >= 0.3:
@@ -58,7 +61,7 @@ initial value 4 dalpha / M.
 Layout of ``bl_table`` (rows = Mach points, ascending; columns by the COL_* indices below):
     0 M, 1 alpha1 (rad, measured from alpha0), 2 S1 (rad), 3 S2 (rad), 4 K0, 5 K1, 6 K2, 7 eta, 8 C_D0, 9 C_M0,
     10 C_Na0 (/rad), 11 A1, 12 b1, 13 A2, 14 b2, 15 alpha0 (rad, zero-lift angle), 16 T_p, 17 T_f,
-    18 C_N1, 19 T_v, 20 T_vl (semichords), 21 D_f, 22 K_I (factor on tc_factor), 23 dalpha1 (rad)
+    18 C_N1, 19 T_v, 20 T_vl (semichords), 21 D_f, 22 K_I (factor on the impulsive loads), 23 dalpha1 (rad)
 Units: SI (angles in rad).
 """
 

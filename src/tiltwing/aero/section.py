@@ -200,7 +200,7 @@ def _state_equation(U_T, U_P, pitch_rate, chord, a_sound, bl_table, tc_factor, f
     # 1/T_a = [(1-M) + pi beta M^2 (A1 b1 + A2 b2)] a / (k_tc c), likewise 1/T_q with 2 pi
     s = math.pi * beta * M * M * (A1 * b1 + A2 * b2)
     inv_c = 1.0 / chord
-    inv_tcTI = a_sound * inv_c / (tc_factor * _mach_interp(bl_table, i, t, COL_KI))
+    inv_tcTI = a_sound * inv_c / tc_factor
     a_in, r_in, tau = attached_range_input(alpha, pitch_rate, blend_hi)
     if V < fade_speed:
         wf = smoothstep(V / fade_speed)
@@ -268,8 +268,9 @@ def _unsteady_loads(bl_table, i, t, chord, rho, a_sound, V, inv_V, inv_c, M, bet
     A0 = 1.0 - A1 - A2
     alpha_E = A0 * (a_in + 0.5 * r_in * chord * inv_V) + beta2 * (A1 * b1 * x[0] + A2 * b2 * x[1])
     a_c = alpha_E - alpha0  # circulatory angle, from zero lift (== alpha_E exactly when alpha0 = 0)
-    FNa = 2.0 * rho * a_sound * V * chord * d3
-    FNq = 0.5 * rho * a_sound * chord * chord * d4
+    KI = _mach_interp(bl_table, i, t, COL_KI)  # 1 at M >= 0.3 (piston theory); toward pi/6 as M -> 0
+    FNa = 2.0 * rho * a_sound * V * chord * d3 * KI
+    FNq = 0.5 * rho * a_sound * chord * chord * d4 * KI
     CNv = 0.0
     x_v = 0.0
     if dyn_stall:

@@ -43,6 +43,7 @@ from ._common import (
     WHY_SPEED_OF_SOUND,
     WHY_STIFFNESS,
     WHY_WIND,
+    Bool,
     ConfigModel,
     F,
     Float,
@@ -229,6 +230,8 @@ class Rotor(ConfigModel):
                                        "states (0.75 as in OpenFAST; 1.0 = the paper's form)", gt=0, le=2)
     low_speed_fade_m_s: Float = F(1.0, "section speed below which the aerodynamic loads fade smoothly to zero",
                                   "m/s", gt=0)
+    dynamic_stall: Bool = F(False, "blade sections with the Leishman-Beddoes (1989) separated flow and vortex "
+                            "(8 states); off: the paper's four-state model with static Kirchhoff stall")
     blend_start_deg: Float = F(22.0, "|alpha| where the blend from the unsteady model to the static table starts",
                                "deg", gt=0, lt=90)
     blend_end_deg: Float = F(32.0, "|alpha| beyond which only the static full-range table is used", "deg",
