@@ -1,6 +1,6 @@
 """Dynamic stall (SectionOptions.dynamic_stall) against the 15 NASA TM-84245 NACA 0012 loops, beside the paper's
 four-state model; and the attached total lift at low Mach against Theodorsen.  Prints the tables quoted in
-docs/validation.md (sections 1.1 and 4) and writes docs/figures/aero_dynamic_stall_*.png and
+docs/validation.md (sections 1.1 and 3) and writes docs/figures/aero_dynamic_stall_*.png and
 docs/figures/aero_theodorsen_total.png.
 
     .venv/bin/python scripts/validation_dynamic_stall.py            # tables + figures

@@ -180,7 +180,7 @@ class Layout:
         return list(OUTPUTS) + [f"pitch_link_moment[{k}]" for k in range(self.n_blades)]
 
     def aero_states(self, y: np.ndarray) -> np.ndarray:
-        """The aero block of y (..., n_y) as (..., n_b, n_p, 4), a view."""
+        """The aero block of y (..., n_y) as (..., n_b, n_p, AERO_STATES_PER_POINT), a view."""
         a = y[..., self.blocks["aero"]]
         return a.reshape(a.shape[:-1] + (self.n_blades, self.n_points, AERO_STATES_PER_POINT))
 

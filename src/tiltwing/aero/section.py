@@ -34,8 +34,10 @@ F_C (N/m, along +c, toward the leading edge), M (N m/m, about +e1, nose-up).
    positive camber (Leishman, Principles of Helicopter Aerodynamics, 2nd ed., ch. 8); 0 for the symmetric
    NACA 0012, for which every formula below reduces to the symmetric one exactly.  The states still see the
    geometric angle: the lag acts on alpha_E, the camber only shifts where the circulation is zero.
-    impulsive, in force units (= 1/2 rho V^2 c times theory.md's (4/M) x3' + (1/M) x4'):
-    F_N^Ia  = 2 rho a V c x3'            F_N^Iq = (1/2) rho a c^2 eta4'
+    impulsive, in force units (= 1/2 rho V^2 c times theory.md's (4/M) x3' + (1/M) x4', times K_I):
+    F_N^Ia  = 2 rho a V c x3' K_I        F_N^Iq = (1/2) rho a c^2 eta4' K_I
+    K_I (column COL_KI, bl_constants.py) is 1 at M >= 0.3 (piston theory) and pi/6 in the low-Mach row, so that
+    as M -> 0 the impulsive lift is Theodorsen's apparent mass (with k_tc = 0.75), not 1.91 times it.
 
 4. Static-stall (Kirchhoff) correction at f = f(|alpha_E - alpha0|) (theory.md 3.4, Leishman & Beddoes 1989)
     f = 1 - 0.3 exp((|alpha_E - alpha0| - alpha1)/S1)   (|alpha_E - alpha0| <= alpha1),
@@ -58,6 +60,13 @@ F_C (N/m, along +c, toward the leading edge), M (N m/m, about +e1, nose-up).
      piston value -dalpha/M (it lasts ~1 ms; the normal force keeps the exact 4 dalpha/M).
    * impulsive, pitch rate: piston theory C_M^I_q = -(7/12) C_N^I_q (Leishman & Nguyen 1990) with the x4 state.
    * circulatory pitch damping -C_Na q/16 (Leishman & Beddoes 1989), quasi-steady (no lag state).
+
+4b. Dynamic stall (opts.dynamic_stall = 1; Leishman & Beddoes 1989, aero/dynamic_stall.py): four more states,
+    C_N' (pressure lag T_p), 1 - f'' (separation lag T_f), C_N^v (vortex lift, T_v, T_vl) and tau_v (vortex
+    age), forced by C_N^P = C_N^C + C_N^I and by alpha_E' = A0 alpha_dot + beta^2 (A1 b1 xi1' + A2 b2 xi2').
+    Item 4 then uses f'' in place of f(alpha_E), adds C_N^v to C_N and -x_v C_N^v to C_M, and multiplies the
+    chord force by f''^{D_f (|C_N'| - C_N1)/2} once |C_N'| > C_N1.  With dynamic_stall = 0 these four states
+    are held at 0 (xdot = 0) and the loads are the four-state model's, bit for bit.
 
 5. Blend to the full-range static table (theory.md 3.5) [ours]
     w = s((|alpha| - blend_lo)/(blend_hi - blend_lo)),  s(t) = 3t^2 - 2t^3 on [0, 1] (C1), defaults 22 / 32 deg
