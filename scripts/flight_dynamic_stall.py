@@ -82,10 +82,11 @@ def figure(rec_ds, ds_ds, ds_4):
     axs[1].plot(ds_ds.time, np.abs(alpha).max(axis=(1, 2)), "r-", lw=0.8, label="max |section alpha|, dynamic stall")
     axs[1].plot(ds_4.time, np.abs(ds_4.section_alpha.values).max(axis=(1, 2)), "b-", lw=0.6, alpha=0.6,
                 label="max |section alpha|, four-state")
-    axs[1].plot(ds_ds.time, ds_ds.wing_alpha, "g-", lw=1.0, label="wing alpha (static table, no section states)")
+    wing = np.where(ds_ds.wing_airspeed.values > 10.0, ds_ds.wing_alpha.values, np.nan)  # undefined near V = 0
+    axs[1].plot(ds_ds.time, wing, "g-", lw=1.0, label="wing alpha where its airspeed > 10 m/s (static table)")
     axs[1].axhline(14.0, color="k", ls=":", lw=0.8, label="static stall of the packaged NACA 0012 (14 deg)")
     axs[1].set_ylabel("angle of attack (deg)")
-    axs[1].set_ylim(-5, 40)
+    axs[1].set_ylim(-5, 45)
     axs[1].legend(fontsize=8, loc="upper right")
     axs[2].plot(ds_4.time, ds_4.thrust / 1e3, "b-", lw=0.8, label="thrust, four-state (default)")
     axs[2].plot(ds_ds.time, ds_ds.thrust / 1e3, "r--", lw=0.8, label="thrust, dynamic stall")
