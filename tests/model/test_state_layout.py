@@ -24,13 +24,15 @@ def test_blocks_tile_the_state_vector(aircraft):
     stops = [0] + [s.stop for s in lay.blocks.values()]
     assert [s.start for s in lay.blocks.values()] == stops[:-1] and stops[-1] == lay.n_y
     assert len(lay.state_names()) == lay.n_y
-    # 16 coordinates, 4 x 8 x 4 section states, v0, U_c and its rate for the reference aircraft
-    assert lay.n_y == 2 * 16 + 4 * 8 * 4 + 1 + 2
+    # 16 coordinates, 4 x 8 x 8 section states (aero.section.N_SECTION_STATES), v0, U_c and its rate for the
+    # reference aircraft
+    assert lay.n_y == 2 * 16 + 4 * 8 * 8 + 1 + 2
 
 
 def test_aero_states_are_blade_major(aircraft):
-    """Blade k, point j, state s sits at aero + 4 (n_p k + j) + s: the reshape the plant uses."""
+    """Blade k, point j, state s sits at aero + 8 (n_p k + j) + s: the reshape the plant uses."""
     sim = Simulation(aircraft, load_scenario())
     lay = sim.layout
     y = np.arange(lay.n_y, dtype=float)
-    assert lay.aero_states(y)[1, 2, 3] == lay.blocks["aero"].start + 4 * (lay.n_points * 1 + 2) + 3
+    assert lay.aero_states(y)[1, 2, 3] == lay.blocks["aero"].start + 8 * (lay.n_points * 1 + 2) + 3
+    assert lay.aero_states(y)[1, 2, 7] == lay.blocks["aero"].start + 8 * (lay.n_points * 1 + 2) + 7
