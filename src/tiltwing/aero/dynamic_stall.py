@@ -21,13 +21,15 @@ all 0 for attached flow at rest, so a zero initial state is a valid one):
                               (Leishman & Beddoes 1989), so the reattachment starts later on the way down; at a
                               held angle the steady state is the static f
     stalled: |x5| > C_N1      leading-edge separation criterion (Beddoes' critical C_N')
-    vortex passed: x8 > T_vl
+    vortex phase u = x8 mod 2 T_vl: while the section stays stalled a new vortex is shed every 2 T_vl
+              (secondary vortices, Leishman & Beddoes 1989; the period as in public Beddoes-Leishman codes)
+    vortex passed: u > T_vl
     T_f' = T_f / 2 separating while stalled, T_f separating otherwise; reattaching: 4 T_f while stalled with the
            vortex on the airfoil, T_f stalled after it, 2 T_f below C_N1 (slower reattachment; the modifications
            of Leishman & Beddoes 1989 and Leishman 2006 ch. 9, in the form of public Beddoes-Leishman codes)
     C_V = C_N^C (1 - K_N),  K_N = ((1 + sqrt f'')/2)^2     the circulation the separation no longer carries
     dC_V/dt = C_Na [alpha_E' (1 - K_N) - (alpha_E - alpha0) dK_N/dt],  dK_N/dt = -(1 + sqrt f'')/(4 sqrt f'') x6'
-    G = 1 while stalled and x8 <= T_vl (the vortex builds up while it sits on the airfoil), else 0
+    G = 1 while stalled, u <= T_vl and |alpha_E| rising (the vortex builds up while it sits on the airfoil)
     T_v' = T_v until the vortex passes the trailing edge, T_v / 2 after it
     The vortex ODE is the continuous form of Leishman & Beddoes' recursion C_v(n) = C_v(n-1) e^{-ds/T_v} +
     (C_V(n) - C_V(n-1)) e^{-ds/(2 T_v)}: a Duhamel integral of dC_V with exponential decay.
@@ -38,7 +40,7 @@ Loads that section.py forms from these (coefficients; circulatory part with f'' 
     C_C = eta C_Na (alpha_E - alpha0) alpha_E sqrt f'' phi,  phi = f''^{D_f (|C_N'| - C_N1)/2} once stalled, else 1
           (the leading-edge suction lost after leading-edge separation; Leishman & Beddoes 1989's D_f)
     C_M = [K0 + K1 (1 - f'') + K2 sin(pi f''^2)] C_Na K_N (alpha_E - alpha0) + C_M0 - x_v C_N^v
-          x_v = 0.20 (1 - cos(pi min(tau_v / T_vl, 1)))   vortex centre of pressure aft of c/4 (L & B 1989)
+          x_v = 0.20 (1 - cos(pi min(u / T_vl, 1)))   vortex centre of pressure aft of c/4 (L & B 1989)
 
 Units: SI (s, rad); the states are dimensionless.
 """
@@ -77,7 +79,7 @@ def separated_flow_decay_rates(s_dot, w_f, x, C_Na, alpha1, S1, S2, T_p, T_f, C_
     further (module docstring)."""
     x5 = x[4]
     stalled = abs(x5) > C_N1
-    passed = x[7] > T_vl
+    passed = _vortex_phase(x[7], T_vl) > T_vl  # secondary vortices: a new one every 2 T_vl while stalled
     f_lag = kirchhoff_separation_point(abs(x5) / C_Na, alpha1, S1, S2)
     rate = w_f * s_dot
     separating = (1.0 - f_lag) > x[5]
@@ -133,8 +135,15 @@ def separated_flow(a_c, a_c_rate, C_NP, C_Na, s_dot, w_f, x, xdot, alpha1, dalph
     chord = sq
     if stalled:
         chord = sq * math.exp(0.5 * D_f * (abs(x5) - C_N1) * math.log(fpp))
-    u = tau_v / T_vl
+    u = _vortex_phase(tau_v, T_vl) / T_vl
     if u > 1.0:
         u = 1.0
     x_v = VORTEX_CP_TRAVEL * (1.0 - math.cos(math.pi * u)) if tau_v > 0.0 else 0.0
     return fpp, K_N, chord, x[6], x_v
+
+
+@numba.njit(cache=True, _nrt=False)
+def _vortex_phase(tau_v, T_vl):
+    """Age of the current vortex (semichords): tau_v modulo 2 T_vl."""
+    period = 2.0 * T_vl
+    return tau_v - period * math.floor(tau_v / period)
