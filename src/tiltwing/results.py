@@ -7,12 +7,14 @@ docs/outputs.md lists every variable; ``output_table_markdown`` generates that l
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 import xarray as xr
 
+from .atomic_files import remove_stale_temporaries, rewrite_atomically
 from .config import FT, KT
 from .flight_control import PHASES
 from .layout import OUT, PITCH_LINK_OUT
@@ -51,8 +53,54 @@ COORD_ATTRS = {
     "blade": dict(units="1", long_name="blade index (blade k at azimuth psi + 2 pi k / n_blades)"),
     "section": dict(units="m", long_name="radius of the Gauss point"),
 }
-GLOBAL_ATTRS = dict(title="tiltwing simulation results",
-                    conventions="CF-1.8 style units; inertial X forward, Z up; see docs/outputs.md")
+GLOBAL_ATTRS = dict(Conventions="CF-1.10", title="tiltwing simulation results",
+                    institution="tiltwing (open-source tilt-wing rotorcraft simulator)",
+                    source="tiltwing multibody simulation of a tilt-wing rotorcraft",
+                    references="O'Heron et al., AIAA 92-0487; docs/outputs.md", history="written by tiltwing",
+                    comment="inertial X forward, Z up; angles in degree unless the units say rad; "
+                            "variables listed in docs/outputs.md")
+
+#: CF standard names (CF standard name table, v93) where one means exactly what the variable holds: the
+#: fuselage's displacement and velocity from its at-rest position, forward ("surge fore") and up ("heave up").
+STANDARD_NAMES = dict(x="platform_surge_fore", u="platform_surge_rate_fore", speed_kt="platform_surge_rate_fore",
+                      altitude="platform_heave_up", altitude_ft="platform_heave_up", w="platform_heave_rate_up")
+
+
+def variable_attrs(name: str, units: str, long_name: str) -> dict:
+    """CF attributes of data variable ``name``: units (UDUNITS strings), long_name, standard_name where the
+    CF table has one, and the phase as a CF flag variable (flag_values with flag_meanings)."""
+    attrs = dict(units=units, long_name=long_name)
+    if name in STANDARD_NAMES:
+        attrs["standard_name"] = STANDARD_NAMES[name]
+    if name == "phase":
+        attrs.update(flag_values=np.arange(len(PHASES), dtype=np.int8), flag_meanings=" ".join(PHASES))
+    return attrs
+
+
+def char_attrs(attrs: dict) -> dict:
+    """``attrs`` with every text value as a fixed-length UTF-8 string, which h5netcdf writes as a netCDF
+    NC_CHAR attribute instead of a variable-length NC_STRING (readers of the classic model need characters;
+    xarray and netCDF-C read both back as the same text, non-ASCII included). Other values unchanged."""
+    import h5py
+
+    def char(text: str):
+        b = text.encode("utf-8")
+        return np.array(b, dtype=h5py.string_dtype("utf-8", max(len(b), 1)))
+
+    return {k: char(v) if isinstance(v, str) else v for k, v in attrs.items()}
+
+
+def cf_encoded(ds: xr.Dataset) -> xr.Dataset:
+    """``ds`` as a CF file should hold it, for writing (``cf_encoded(ds).to_netcdf(...)``): global and variable
+    text attributes as characters (char_attrs), and no _FillValue on the coordinates (CF 2.5.1 forbids it
+    there). A shallow copy: the data are shared; the file reads back as ``ds``."""
+    out = ds.copy(deep=False)
+    out.attrs = char_attrs(ds.attrs)
+    for name, v in out.variables.items():
+        v.attrs = char_attrs(ds.variables[name].attrs)
+        if name in out.coords:
+            v.encoding["_FillValue"] = None
+    return out
 
 
 def dataset_rows(rec) -> list[tuple]:
@@ -72,23 +120,23 @@ def dataset_rows(rec) -> list[tuple]:
         ("x", T, x, "m", "horizontal position of the fuselage (forward)"),
         ("altitude", T, z - z0, "m", "altitude of the fuselage above its start (at rest on the gear)"),
         ("altitude_ft", T, (z - z0) / FT, "ft", "altitude of the fuselage above its start"),
-        ("u", T, qd[:, a.x], "m/s", "forward velocity"),
-        ("w", T, qd[:, a.z], "m/s", "vertical velocity (up)"),
-        ("speed_kt", T, qd[:, a.x] / KT, "kt", "forward speed"),
-        ("tilt", T, tilt * RAD2DEG, "deg", "wing tilt angle delta (0 = helicopter mode)"),
-        ("tilt_rate", T, qd[:, a.tilt] * RAD2DEG, "deg/s", "wing tilt rate"),
+        ("u", T, qd[:, a.x], "m s-1", "forward velocity"),
+        ("w", T, qd[:, a.z], "m s-1", "vertical velocity (up)"),
+        ("speed_kt", T, qd[:, a.x] / KT, "knot", "forward speed"),
+        ("tilt", T, tilt * RAD2DEG, "degree", "wing tilt angle delta (0 = helicopter mode)"),
+        ("tilt_rate", T, qd[:, a.tilt] * RAD2DEG, "degree s-1", "wing tilt rate"),
         ("azimuth", T, psi, "rad", "rotor azimuth psi of blade 0 (unwrapped)"),
-        ("rotor_speed", T, qd[:, a.azimuth], "rad/s", "rotor speed Omega"),
-        ("collective", T, theta[:, 0] * RAD2DEG, "deg", "collective pitch theta_0 at 0.75 R"),
+        ("rotor_speed", T, qd[:, a.azimuth], "rad s-1", "rotor speed Omega"),
+        ("collective", T, theta[:, 0] * RAD2DEG, "degree", "collective pitch theta_0 at 0.75 R"),
         ("thrust", T, g[:, D["thrust"]], "N", "rotor thrust along the shaft (blade aerodynamic loads)"),
         ("thrust_command", T, g[:, D["thrust_cmd"]], "N", "commanded thrust T* (limited)"),
         ("thrust_command_raw", T, g[:, D["thrust_raw"]], "N", "commanded thrust before limiting"),
         ("CT", T, g[:, D["CT"]], "1", "thrust coefficient C_T = T / (rho A (Omega R)^2)"),
         ("CT_command", T, g[:, D["CT_cmd"]], "1", "commanded thrust coefficient C_T*"),
-        ("induced_velocity", T, g[:, D["v0"]], "m/s", "uniform induced velocity v0 along -n (Pitt-Peters state)"),
+        ("induced_velocity", T, g[:, D["v0"]], "m s-1", "uniform induced velocity v0 along -n (Pitt-Peters state)"),
         ("advance_ratio", T, g[:, D["mu"]], "1", "in-plane advance ratio mu = V_ip / (Omega R)"),
-        ("axial_velocity", T, g[:, D["V_ax"]], "m/s", "hub velocity along the shaft relative to the air"),
-        ("inplane_velocity", T, g[:, D["V_ip"]], "m/s", "hub velocity in the disk plane relative to the air"),
+        ("axial_velocity", T, g[:, D["V_ax"]], "m s-1", "hub velocity along the shaft relative to the air"),
+        ("inplane_velocity", T, g[:, D["V_ip"]], "m s-1", "hub velocity in the disk plane relative to the air"),
         ("rotor_force_x", T, g[:, D["rotor_Fx"]], "N", "rotor aerodynamic force along inertial X"),
         ("rotor_force_z", T, g[:, D["rotor_Fz"]], "N", "rotor aerodynamic force along inertial Z"),
         ("shaft_torque", T, g[:, D["shaft_torque"]], "N m", "rotor shaft torque (multiplier of the azimuth drive)"),
@@ -96,8 +144,8 @@ def dataset_rows(rec) -> list[tuple]:
         ("tilt_torque", T, g[:, D["tilt_torque"]], "N m", "tilt actuator torque (multiplier of the tilt drive)"),
         ("wing_lift", T, g[:, D["wing_lift"]], "N", "wing lift (perpendicular to the flow; sign of its Z part)"),
         ("wing_drag", T, g[:, D["wing_drag"]], "N", "wing drag (along the flow)"),
-        ("wing_alpha", T, g[:, D["wing_alpha"]] * RAD2DEG, "deg", "wing angle of attack at the aerodynamic centre"),
-        ("wing_airspeed", T, g[:, D["wing_V"]], "m/s", "air speed at the wing aerodynamic centre"),
+        ("wing_alpha", T, g[:, D["wing_alpha"]] * RAD2DEG, "degree", "wing angle of attack at the aerodynamic centre"),
+        ("wing_airspeed", T, g[:, D["wing_V"]], "m s-1", "air speed at the wing aerodynamic centre"),
         ("wing_force_x", T, g[:, D["wing_Fx"]], "N", "wing aerodynamic force along X"),
         ("wing_force_z", T, g[:, D["wing_Fz"]], "N", "wing aerodynamic force along Z"),
         ("fuselage_force_x", T, g[:, D["fus_Fx"]], "N", "fuselage drag along X"),
@@ -106,34 +154,34 @@ def dataset_rows(rec) -> list[tuple]:
         ("gear_force_z", T, g[:, D["gear_Fz"]], "N", "landing gear force along Z"),
         ("speed_law_weight", T, g[:, D["speed_weight"]], "1", "weight of the speed law in the thrust command"),
         ("collective_limit", T, g[:, D["coll_limit"]], "1", "collective limit active: +1 upper, -1 lower, 0 none"),
-        ("collective_acceleration", T, g[:, D["theta0_ddot"]] * RAD2DEG, "deg/s^2", "collective acceleration"),
+        ("collective_acceleration", T, g[:, D["theta0_ddot"]] * RAD2DEG, "degree s-2", "collective acceleration"),
         ("altitude_command", T, g[:, D["yc"]], "m", "desired altitude y_c"),
         ("altitude_command_ft", T, g[:, D["yc"]] / FT, "ft", "desired altitude y_c"),
-        ("speed_command", T, rec.y[:, a.control], "m/s", "filtered cruise-speed command U_c"),
+        ("speed_command", T, rec.y[:, a.control], "m s-1", "filtered cruise-speed command U_c"),
         ("tilt_drift", T, tilt - g[:, D["delta_sched"]], "rad", "driving-constraint drift of the wing tilt"),
         ("azimuth_drift", T, psi - g[:, D["psi_sched"]], "rad", "driving-constraint drift of the azimuth"),
-        ("phase", T, g[:, D["phase"]].astype(np.int8), "1", "flight phase: " + ", ".join(
-            f"{i} {n}" for i, n in enumerate(PHASES))),
-        ("flap", dims_b, beta * RAD2DEG, "deg", "flap angle beta (tip toward +n)"),
-        ("lag", dims_b, zeta * RAD2DEG, "deg", "lag angle zeta (back, against the rotation)"),
-        ("pitch", dims_b, theta * RAD2DEG, "deg", "blade pitch theta (leading edge up)"),
+        ("phase", T, g[:, D["phase"]].astype(np.int8), "1", "flight phase (flag_meanings)"),
+        ("flap", dims_b, beta * RAD2DEG, "degree", "flap angle beta (tip toward +n)"),
+        ("lag", dims_b, zeta * RAD2DEG, "degree", "lag angle zeta (back, against the rotation)"),
+        ("pitch", dims_b, theta * RAD2DEG, "degree", "blade pitch theta (leading edge up)"),
         ("pitch_drift", dims_b, (theta - theta[:, :1]) , "rad", "pitch driving-constraint drift from blade 0"),
         ("pitch_link_moment", dims_b, g[:, PITCH_LINK_OUT:PITCH_LINK_OUT + nb], "N m", "pitch-link moment (pitch drive multiplier)"),
-        ("section_alpha", dims_bs, rec.sec[..., 0] * RAD2DEG, "deg", "section angle of attack"),
-        ("section_speed", dims_bs, rec.sec[..., 1], "m/s", "section speed relative to the air"),
+        ("section_alpha", dims_bs, rec.sec[..., 0] * RAD2DEG, "degree", "section angle of attack"),
+        ("section_speed", dims_bs, rec.sec[..., 1], "m s-1", "section speed relative to the air"),
         ("section_CN", dims_bs, rec.sec[..., 2], "1", "section normal-force coefficient"),
         ("section_CC", dims_bs, rec.sec[..., 3], "1", "section chord-force coefficient"),
-        ("section_normal_force", dims_bs, rec.sec[..., 5], "N/m", "section normal force per unit span"),
+        ("section_normal_force", dims_bs, rec.sec[..., 5], "N m-1", "section normal force per unit span"),
     ]
     return rows
 
 
 def build_dataset(rec, attrs: dict | None = None) -> xr.Dataset:
     lay = rec.layout
-    coords = dict(time=xr.Variable("time", rec.t, attrs=COORD_ATTRS["time"]),
-                  blade=xr.Variable("blade", np.arange(lay.n_blades), attrs=COORD_ATTRS["blade"]),
-                  section=xr.Variable("section", lay.section_radii, attrs=COORD_ATTRS["section"]))
-    data_vars = {name: xr.Variable(dims, np.asarray(data), attrs=dict(units=units, long_name=long_name))
+    no_fill = {"_FillValue": None}  # CF 2.5.1: coordinates have no missing values (xarray adds NaN to floats)
+    coords = dict(time=xr.Variable("time", rec.t, attrs=COORD_ATTRS["time"], encoding=no_fill),
+                  blade=xr.Variable("blade", np.arange(lay.n_blades), attrs=COORD_ATTRS["blade"], encoding=no_fill),
+                  section=xr.Variable("section", lay.section_radii, attrs=COORD_ATTRS["section"], encoding=no_fill))
+    data_vars = {name: xr.Variable(dims, np.asarray(data), attrs=variable_attrs(name, units, long_name))
                  for name, dims, data, units, long_name in dataset_rows(rec)}
     ds = xr.Dataset({**coords, **data_vars})  # dimension coordinates first, as before
     ds.attrs.update(GLOBAL_ATTRS, complete=1)
@@ -143,7 +191,11 @@ def build_dataset(rec, attrs: dict | None = None) -> xr.Dataset:
 
 
 def write_netcdf(ds: xr.Dataset, path: Path) -> None:
-    ds.to_netcdf(path, engine="h5netcdf")
+    """Write ``ds`` to ``path`` atomically (rewrite_atomically): an existing file is replaced whole or not at all;
+    raises OSError when it could not be written (the old file, if any, is left as it was)."""
+    note = rewrite_atomically(cf_encoded(ds), Path(path))
+    if note:
+        raise OSError(note)
 
 
 #: ``reason`` of a results file while its run is going (and after a hard kill that left no time to say more)
@@ -168,7 +220,14 @@ class ResultsWriter:
         import h5py
 
         self.path = Path(path)
-        self._h5 = h5py.File(self.path, "w" if overwrite else "x", track_order=True)
+        if self.path.is_symlink():  # h5py would write through the link, outside the output folder
+            raise FileExistsError(f"{self.path} is a symbolic link (to {os.readlink(self.path)}); tiltwing does "
+                                  "not write through links: remove it or choose another --out")
+        remove_stale_temporaries(self.path)
+        # locking=False: a reader (tiltwing plot, xarray) can open the live file between chunks; one writer
+        # only, which the exclusive create ("x") and the link check above ensure
+        self._h5 = h5py.File(self.path, "w" if overwrite else "x", track_order=True, locking=False)
+        self.rewrite_note = ""
         try:
             self._nc = h5netcdf.File(self._h5, "w")
             ds = build_dataset(Records.empty(layout))
@@ -179,17 +238,18 @@ class ResultsWriter:
                 v = nc.create_variable(name, c.dims, c.dtype, chunks=(chunk_records,) if name == "time" else None)
                 if name != "time":
                     v[...] = c.values
-                v.attrs.update(c.attrs)
+                v.attrs.update(char_attrs(c.attrs))
             for name, da in ds.data_vars.items():
                 shape = tuple(chunk_records if d == "time" else ds.sizes[d] for d in da.dims)
                 v = nc.create_variable(name, da.dims, da.dtype, chunks=shape)
-                v.attrs.update(da.attrs)
+                v.attrs.update(char_attrs(da.attrs))
             self._dsets = {name: self._h5[name] for name in ["time", *ds.data_vars]}
             self.attrs = dict(ds.attrs)
             self.attrs.update({k: v for k, v in (attrs or {}).items() if v is not None})
             self.attrs.update(complete=0, reason=REASON_RUNNING)
-            nc.attrs.update(self.attrs)
+            nc.attrs.update(char_attrs(self.attrs))
             self.n = 0
+            self.failed = ""  #: why a write failed ("" while none did)
             self.flush()
         except BaseException:
             self._h5.close()
@@ -200,14 +260,28 @@ class ResultsWriter:
         self._h5.flush()
 
     def append(self, rec) -> None:
-        """Append the records of a chunk (simulate.Records) and flush."""
-        from h5py import h5s
-
+        """Append the records of a chunk (simulate.Records) and flush. A failed write (a full disk, a file-size
+        limit) shrinks the variables back to the records before the chunk and raises ResultsWriteError."""
         n0, n1 = self.n, self.n + len(rec.t)
         if n1 == n0:
             return
         data = dict(time=rec.t)
         data.update((name, d) for name, _dims, d, _u, _l in dataset_rows(rec))
+        try:
+            self._write(data, n0, n1)
+            self._nc.attrs["simulated_time_s"] = float(rec.t[-1])
+            self.flush()
+        except Exception as e:
+            self.failed = f"writing the records from t = {float(rec.t[0]):.2f} s failed: {_os_reason(e)}"
+            self._shrink(n0)
+            raise ResultsWriteError(f"{self.path}: {self.failed}") from e
+        self.n = n1
+
+    __call__ = append
+
+    def _write(self, data: dict, n0: int, n1: int) -> None:
+        from h5py import h5s
+
         for name, dset in self._dsets.items():  # h5py datasets of the time-dependent variables
             # low-level h5py (5x faster than dset.resize + dset[...] = for ~60 small writes a chunk)
             a = np.ascontiguousarray(data[name], dtype=dset.dtype)
@@ -216,26 +290,31 @@ class ResultsWriter:
             fspace = dset.id.get_space()
             fspace.select_hyperslab((n0,) + (0,) * len(rest), a.shape)
             dset.id.write(h5s.create_simple(a.shape), fspace, a)
-        self.n = n1
-        self._nc.attrs["simulated_time_s"] = float(rec.t[-1])
-        self.flush()
 
-    __call__ = append
+    def _shrink(self, n: int) -> None:
+        """Back to n records after a failed write (best effort: the close salvages the file otherwise)."""
+        for dset in self._dsets.values():
+            try:
+                dset.id.set_extent((n, *dset.shape[1:]))
+            except Exception:  # noqa: BLE001
+                pass
 
     def set_attrs(self, **attrs) -> None:
         a = {k: v for k, v in attrs.items() if v is not None}
         self.attrs.update(a)
-        self._nc.attrs.update(a)
+        self._nc.attrs.update(char_attrs(a))
         self.flush()
 
     def close(self, complete: bool, reason: str, attrs: dict | None = None, records=None) -> None:
         """Final attributes and close (idempotent).
 
         With ``records`` (all the records appended, e.g. kept in memory by the run), the file is then
-        rewritten once, atomically (temporary file, fsync, rename), with a fixed-size time dimension:
+        rewritten once, atomically (atomic_files.rewrite_atomically), with a fixed-size time dimension:
         the same variables, values and attributes, but quick to open (h5netcdf sizes an unlimited dimension
         by visiting every variable, which makes opening the streamed file take seconds). If the rewrite
-        fails, the streamed file stays, closed and complete in its attributes.
+        fails or finds no room, the streamed file stays, closed, its attributes final, and ``rewrite_note``
+        says why. If the streamed file itself could not be closed cleanly (a full disk), it is replaced by the
+        records (salvage): whatever happens, the file holds the records appended, readable.
         """
         if self._h5 is None:
             return
@@ -243,27 +322,76 @@ class ResultsWriter:
         a.update(complete=int(bool(complete)), reason=reason)
         self.attrs.update(a)
         try:
-            self._nc.attrs.update(a)
+            self._nc.attrs.update(char_attrs(a))
             self.flush()
             self._nc.close()
+        except Exception as e:  # noqa: BLE001
+            self.failed = self.failed or f"closing the file failed: {_one_line(e)}"
         finally:
-            self._h5.close()
+            # h5netcdf closes again when collected unless marked closed, and after a failed flush that second
+            # close touches the closed HDF5 file: a segmentation fault
+            self._nc._closed = True
+            self._dsets = {}
+            try:
+                self._h5.close()
+            except Exception as e:  # noqa: BLE001
+                self.failed = self.failed or f"closing the file failed: {_one_line(e)}"
             self._h5 = None
-        if records is not None and len(records.t) == self.n:
-            self._rewrite(build_dataset(records, attrs=self.attrs))
+        if records is None or len(records.t) != self.n:
+            return
+        ds = build_dataset(records, attrs=self.attrs)
+        self.rewrite_note = rewrite_atomically(cf_encoded(ds), self.path)
+        if self.rewrite_note and self.failed and not readable(self.path, self.n):
+            self.rewrite_note = salvage(ds, self.path)
 
-    def _rewrite(self, ds: xr.Dataset) -> None:
-        import os
 
-        tmp = self.path.with_name(self.path.name + ".tmp")
-        try:
-            ds.to_netcdf(tmp, engine="h5netcdf")
-            with open(tmp, "rb+") as f:
-                os.fsync(f.fileno())
-            os.replace(tmp, self.path)
-        finally:
-            if tmp.exists():
-                tmp.unlink()
+class ResultsWriteError(OSError):
+    """The results file could not be written (full disk, quota, file-size limit, I/O error): exit code 5."""
+
+
+def _one_line(e: BaseException) -> str:
+    text = " ".join(str(e).split())
+    return f"{type(e).__name__}: {text}" if text else type(e).__name__
+
+
+def _os_reason(e: BaseException) -> str:
+    """The operating system's reason inside an HDF5 error ("error message = 'No space left on device'")."""
+    import re
+
+    m = re.search(r"errno = (\d+), error message = '([^']*)'", str(e))
+    if m:
+        return f"{m.group(2)} (errno {m.group(1)})"
+    return getattr(e, "strerror", None) or _one_line(e)
+
+
+def readable(path: Path, n: int) -> bool:
+    """The file opens as a dataset of n records."""
+    try:
+        with xr.open_dataset(path, engine="h5netcdf") as ds:
+            return ds.sizes.get("time", -1) == n
+    except Exception:  # noqa: BLE001
+        return False
+
+
+def salvage(ds: xr.Dataset, path: Path) -> str:
+    """Replace an unreadable results file by ``ds`` (in memory) where the damaged file was: its space is freed
+    first, so this fits where the rewrite did not. Returns what happened."""
+    try:
+        Path(path).unlink(missing_ok=True)
+        cf_encoded(ds).to_netcdf(path, engine="h5netcdf")
+        return "the streamed file was damaged by the failed write; rewritten from the records in memory"
+    except Exception as e:  # noqa: BLE001
+        return f"could not save the records ({_one_line(e)})"
+
+
+def estimated_bytes(layout, n_records: int, chunk_records: int = 100) -> int:
+    """Size of a results file of n_records (streamed: whole chunks of chunk_records), bytes, with 200 kB for the
+    attributes and the HDF5 metadata (measured: about 100 kB)."""
+    ds = build_dataset(Records.empty(layout))
+    per = sum(v.dtype.itemsize * int(np.prod([ds.sizes[d] for d in v.dims if d != "time"]))
+              for v in ds.variables.values() if "time" in v.dims)
+    n = -(-max(n_records, 1) // chunk_records) * chunk_records
+    return per * n + 200_000
 
 
 def write_csv(ds: xr.Dataset, path: Path) -> None:
@@ -281,9 +409,14 @@ def write_csv(ds: xr.Dataset, path: Path) -> None:
 
 
 def output_table_markdown(ds: xr.Dataset) -> str:
-    lines = ["| variable | dims | units | meaning |", "|---|---|---|---|"]
+    lines = ["| variable | dims | units | meaning | CF standard name |", "|---|---|---|---|---|"]
     for name, v in ds.data_vars.items():
-        lines.append(f"| {name} | {', '.join(v.dims)} | {v.attrs.get('units', '')} | {v.attrs.get('long_name', '')} |")
+        meaning = v.attrs.get("long_name", "")
+        if "flag_meanings" in v.attrs:
+            meaning += ": " + ", ".join(f"{int(k)} {m}" for k, m in zip(v.attrs["flag_values"],
+                                                                        str(v.attrs["flag_meanings"]).split()))
+        lines.append(f"| {name} | {', '.join(v.dims)} | {v.attrs.get('units', '')} | {meaning} | "
+                     f"{v.attrs.get('standard_name', '')} |")
     return "\n".join(lines)
 
 
@@ -291,6 +424,7 @@ OUTPUTS_HEADER = """# Outputs
 
 `tiltwing fly` writes `results.nc` (netCDF-4, h5netcdf engine; optionally `results.csv`) into its output
 folder, with the figures beside it. `tiltwing.simulate(...)` returns the same xarray Dataset.
+`tiltwing animate results.nc` draws the flight as a video (docs/mission.md, "Animation").
 
 Dimensions: `time` (s, at the scenario's output step), `blade` (blade k sits at azimuth psi + 2 pi k / n_b),
 `section` (radius of each Gauss point, m). Global attributes: `status`, `complete`, `wall_time_s`, `step_s`,
@@ -299,7 +433,20 @@ Dimensions: `time` (s, at the scenario's output step), `blade` (blade k sits at 
 
 Sign conventions: inertial X forward, Z up; the multipliers (shaft torque, tilt torque, pitch-link moments) are
 the generalized forces the actuators apply on their coordinates, positive pushing the coordinate positive
-(docs/multibody.md). Angles in degrees where the name does not say otherwise; SI elsewhere.
+(docs/multibody.md). Angles in degrees where the units do not say rad; SI elsewhere.
+
+## CF conventions
+
+The file follows the CF conventions 1.10 (`Conventions = "CF-1.10"`, with `title`, `institution`, `source`,
+`history`, `references`, `comment`): units are UDUNITS-2 strings (`degree`, `m s-1`, `degree s-1`, `knot`,
+`ft`, `N m-1`, ...); text attributes are written as netCDF characters (NC_CHAR), not netCDF-4 strings
+(`results.cf_encoded`, `results.char_attrs`); the coordinates carry no `_FillValue`; the phase is a CF flag variable
+(`flag_values` 0..4 with `flag_meanings`); the fuselage's displacement and velocity from its at-rest position
+carry the CF standard names `platform_surge_fore` / `platform_heave_up` and their rates. One deliberate
+departure: `time` is the elapsed simulated time in `s`, without the `since <epoch>` a CF time coordinate
+takes, because the flight has no calendar date and an epoch would make xarray and other readers decode it to
+dates. `tests/outputs/test_cf.py` runs the IOOS compliance checker (`compliance-checker`, suite cf:1.10,
+offline) on a results file and allows only the message about that.
 
 This table is generated: `.venv/bin/python -m tiltwing.results docs/outputs.md`.
 
