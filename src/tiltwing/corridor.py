@@ -167,6 +167,10 @@ def _dataset(tilts, speeds, rows, limits) -> xr.Dataset:
     return ds
 
 
+LEVEL_ACCEL_G = 1e-9
+"""g: a grid point whose acceleration is below this is level flight itself (its sign is round-off)."""
+
+
 def level_flight_line(ds: xr.Dataset) -> xr.Dataset:
     """Tilt of steady level flight (a_x = 0) at each speed: linear interpolation of a_x between grid tilts
     (the first sign change from the highest tilt down; NaN where none)."""
@@ -176,6 +180,9 @@ def level_flight_line(ds: xr.Dataset) -> xr.Dataset:
     for j in range(len(ds.speed_kt)):
         for i in range(len(t) - 1, 0, -1):
             a0, a1 = a[i - 1, j], a[i, j]
+            if np.isfinite(a0) and abs(a0) <= LEVEL_ACCEL_G and np.isfinite(a1):
+                out[j] = t[i - 1]  # a grid point is level to round-off (the trimmed hover: a_x ~ 1e-16 g)
+                break
             if np.isfinite(a0) and np.isfinite(a1) and (a0 > 0) != (a1 > 0):
                 out[j] = t[i - 1] + (t[i] - t[i - 1]) * a0 / (a0 - a1)
                 break
