@@ -98,7 +98,7 @@ def table_all(options_sets):
 def fitted_constants():
     """The Beddoes-Leishman constants fitted to the packaged Re = 5e6 table beside the tabulated M = 0.3 set."""
     r = bl_fit_report(naca0012())[0]
-    t = make_bl_table()[0]
+    t = make_bl_table()[1]  # the M = 0.3 row (row 0 is the low-Mach row)
     d = math.degrees
     return "\n".join([
         "constants fitted to the packaged NACA 0012 (Re = 5e6, M = 0 row) | tabulated (M = 0.3)",
@@ -200,11 +200,11 @@ def make_figures():
     bed = model_tf(ks, M, 0.3, 0.14, 0.7, 0.53)
     jon = model_tf(ks, M, 0.165, 0.0455, 0.335, 0.3)
     kpts = np.array([0.02, 0.05, 0.1, 0.2, 0.5, 1.0])
-    sim_b = np.array([simulated_tf(k, M, make_bl_table()) for k in kpts])
+    sim_b = np.array([simulated_tf(k, M, make_bl_table(indicial=(0.3, 0.14, 0.7, 0.53))) for k in kpts])
     sim_j = np.array([simulated_tf(k, M, jones) for k in kpts])
     fig, axs = plt.subplots(1, 2, figsize=(12, 4.5))
     axs[0].semilogx(ks, np.abs(C), "k-", lw=2, label="Theodorsen C(k)")
-    axs[0].semilogx(ks, np.abs(bed), "r-", label="model, Beddoes A1=0.3 b1=0.14 A2=0.7 b2=0.53 (default)")
+    axs[0].semilogx(ks, np.abs(bed), "r-", label="model, Beddoes A1=0.3 b1=0.14 A2=0.7 b2=0.53 (M >= 0.3)")
     axs[0].semilogx(ks, np.abs(jon), "b--", label="model, R.T. Jones option")
     axs[0].semilogx(kpts, np.abs(sim_b), "ro", mfc="none", label="driver, time integration")
     axs[0].semilogx(kpts, np.abs(sim_j), "bs", mfc="none")
