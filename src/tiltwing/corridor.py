@@ -13,8 +13,9 @@ a_x < 0 decelerating. A point lies outside the corridor, with the first reason f
     wing stall          : |alpha_wing| > alpha_stall, the wing airfoil table's angle of maximum C_l
 
 The first five end steady flight ("exists"); wing stall does not (the stalled wing still carries its drag
-and some lift, and this model has no rotor slipstream over the wing, which in the real aircraft keeps the
-wing unstalled through the conversion), so it is drawn as a boundary inside the region ("inside" excludes it). The chart is the one drawn for the
+and some lift; without the rotor slipstream over the wing, the paper's model and the packaged default, nothing
+keeps it unstalled through the conversion), so it is drawn as a boundary inside the region ("inside" excludes
+it). The chart is the one drawn for the
 CL-84 and XC-142 (tilt against speed, the wing-stall boundary on the low-speed side and the power boundary on
 the high-speed side; e.g. McCormick, Aerodynamics of V/STOL Flight, 1967,
 ch. 7). Rows of constant tilt are continued in speed from the last point, and run side by side on Dask (the

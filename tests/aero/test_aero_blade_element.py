@@ -169,7 +169,7 @@ def test_air_varying_along_the_blade_is_seen_point_by_point(table):
     kin = BladeKinematics(R[None], np.cross(w, p_cm)[None], w[None])
     v, dv = np.array([3.0, -1.0, -6.0]), np.array([0.0, 0.0, -0.8])  # downwash growing outboard (1/s)
     airfoil = airfoil_model(table)
-    x = np.full((1, 8, 4), 0.01)
+    x = np.full((1, 8, NS), 0.01)
     F, Mo, sec = np.zeros((1, 3)), np.zeros((1, 3)), np.zeros((1, 8, 8))
     blade_element_loads(kin, BladeAir(v[None], dv[None]), RotorSections(CHORD, pt_r, twist, wt), airfoil, OPTS,
                         RHO, A, x, np.zeros_like(x), BladeLoads(F, Mo, sec))
@@ -178,7 +178,7 @@ def test_air_varying_along_the_blade_is_seen_point_by_point(table):
         f1, m1, s1 = np.zeros((1, 3)), np.zeros((1, 3)), np.zeros((1, 1, 8))
         blade_element_loads(kin, uniform_air(v + dv * pt_r[j, 0], 1),
                             RotorSections(CHORD, pt_r[j:j + 1], twist[j:j + 1], wt[j:j + 1]), airfoil, OPTS, RHO,
-                            A, x[:, j:j + 1], np.zeros((1, 1, 4)), BladeLoads(f1, m1, s1))
+                            A, x[:, j:j + 1], np.zeros((1, 1, NS)), BladeLoads(f1, m1, s1))
         np.testing.assert_allclose(sec[0, j], s1[0, 0], rtol=1e-12, atol=1e-12)
         Fsum += f1[0]
     np.testing.assert_allclose(F[0], Fsum, rtol=1e-12)

@@ -20,7 +20,7 @@ from tiltwing.timeloop import run_records
 
 OMEGA = 40.0
 EDGEWISE = (-30.0, 0.0, 0.0)  # m/s: mu = 0.15, shaft vertical
-TRIM_CYCLIC = (2.7374, -2.7000)  # deg: theta1c, theta1s that zero both hub moments at EDGEWISE, 8 deg collective
+TRIM_CYCLIC = (2.7063, -2.6994)  # deg: theta1c, theta1s that zero both hub moments at EDGEWISE, 8 deg collective
 #                                   (Newton on finite differences of this rig, 3 iterations)
 
 
@@ -56,7 +56,8 @@ def test_edgewise_gradient_is_pitt_peters_kx_of_the_computed_wake_skew():
     """Edgewise at mu = 0.15, cyclic trimmed to zero hub moments: v1c / v0 = (15 pi / 32) tan(chi / 2) with the
     run's own chi = atan(V_ip / (V_ax + v0)); measured 3e-6. Untrimmed, the hub moments (5 kN m) move it 5 %."""
     _, s = tower("three_state", EDGEWISE, TRIM_CYCLIC)
-    assert abs(s["hub_Mc"]) < 2.0 and abs(s["hub_Ls"]) < 2.0  # N m, against T R = 216 kN m
+    # trimmed: hub moments under 1e-5 T R (T R = 216 kN m; untrimmed they are 5 kN m)
+    assert abs(s["hub_Mc"]) < 2.0 and abs(s["hub_Ls"]) < 2.0
     chi = s["wake_skew"]
     assert math.degrees(chi) == pytest.approx(76.4, abs=0.5)
     assert s["v1c"] / s["v0"] == pytest.approx(15 * math.pi / 32 * math.tan(chi / 2), rel=3e-5)
