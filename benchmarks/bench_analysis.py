@@ -98,11 +98,11 @@ def write_doc_block(out):
     r = out["reasons"]
     lines = [
         f"Measured on the shared {out['cores']}-core machine, load average {out['load_average_before'][0]:.1f} "
-        f"before and {out['load_average_after'][0]:.1f} after (other jobs running):",
+        f"before and {out['load_average_after'][0]:.1f} after:",
         "",
         "| quantity | measured | issue 11 asks |",
         "|---|---|---|",
-        f"| corridor, {out['corridor_points']} points, 2 processes | {out['corridor_s']:.0f} s | under 2 minutes |",
+        f"| corridor, {out['corridor_points']} points, {out['cores']} Dask worker processes | {out['corridor_s']:.0f} s | under 2 minutes |",
         f"| linearisation of the 30 s flight at 10 recorded instants ({out['n_states']} free states, A, B and "
         f"eigenvalues; one BLAS thread) | {out.get('linearise_10_instants_s', float('nan')):.2f} s, of which A and B "
         f"{out.get('linearise_10_instants_A_B_only_s', float('nan')):.2f} s | under 10 s |",
