@@ -68,7 +68,7 @@ class Progress:
             self.stream.write("loading the compiled kernels from the cache ...")
         else:
             where = f"; later runs load them from {_cache.CACHE_DIR}" if _cache.CACHE_DIR else ""
-            self.stream.write(f"compiling the kernels (the first run of this version: one to two minutes{where}) ...")
+            self.stream.write(f"compiling the kernels (the first run of this version: two to three minutes{where}) ...")
         self.stream.flush()
         self.drawn = True
 
