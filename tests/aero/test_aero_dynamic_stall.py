@@ -10,29 +10,20 @@ it is, and the issue's targets where it reaches them (deep stall C_L 0.30, C_D 0
 
 import functools
 import math
-from pathlib import Path
 
 import numpy as np
 import pytest
 
+from aero_testutil import TM84245, tm84245_index as _index
 from tiltwing.aero import harmonic_pitch, run_section
 
-DATA = Path(__file__).resolve().parents[2] / "docs" / "data" / "nasa_tm84245"
+DATA = TM84245
 CHORD = 0.61
 PPC = 720
 DEEP = (8102, 8214, 8220, 9217, 14208, 14220)
 QUASI_STATIC = (9110, 9221, 10113)
 ATTACHED = (7019, 7021, 10303)
 D = math.pi / 180
-
-
-@functools.lru_cache(maxsize=None)
-def _index():
-    rows = {}
-    for line in (DATA / "INDEX.txt").read_text().splitlines()[1:]:
-        f, M, k, mean, amp = line.split(",")
-        rows[int(f)] = (float(M), float(k), float(mean), float(amp))
-    return rows
 
 
 @functools.lru_cache(maxsize=None)

@@ -9,22 +9,14 @@ docs/validation.md) and small against the loops' C_L range (about 1): C_L RMS 0.
 """
 
 import math
-from pathlib import Path
 
 import numpy as np
 
+from aero_testutil import TM84245, tm84245_index as _index
 from tiltwing.aero import harmonic_pitch, run_section
 
-DATA = Path(__file__).resolve().parents[2] / "docs" / "data" / "nasa_tm84245"
+DATA = TM84245
 CHORD = 0.61
-
-
-def _index():
-    rows = {}
-    for line in (DATA / "INDEX.txt").read_text().splitlines()[1:]:
-        f, M, k, mean, amp = line.split(",")
-        rows[int(f)] = (float(M), float(k), float(mean), float(amp))
-    return rows
 
 
 def _errors(frame, q, alpha_max=None, upstroke_only=False):
