@@ -25,7 +25,8 @@ from pathlib import Path
 
 import numpy as np
 
-FT, KT = 0.3048, 0.514444
+from .config import FT
+
 FUSELAGE_LENGTH_M, FUSELAGE_HEIGHT_M = 10.0, 1.8  # drawing only: the box of the fuselage inertia
 NEEDED = ("x", "altitude", "tilt", "azimuth", "flap", "lag", "speed_kt", "altitude_ft", "thrust", "phase")
 FIGSIZE_IN = (8.0, 4.5)

@@ -15,8 +15,8 @@ from pathlib import Path
 import numpy as np
 
 from . import plot_marks as marks
+from .config import FT
 
-FT = 0.3048
 
 
 def _plt():

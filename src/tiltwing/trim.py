@@ -27,10 +27,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import periodic
+from .config import DEG, FT, KT
 
-KT = 0.514444  # m/s per knot
-FT = 0.3048  # m per foot
-DEG = math.pi / 180.0
 ACCEL_TOL = 1e-3  # m/s^2: trimmed force balance (1e-4 g)
 MAX_ITER = 20
 
