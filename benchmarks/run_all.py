@@ -14,6 +14,7 @@ SCRIPTS = [
     ("Aerodynamics kernel", "bench_aero.py", []),
     ("Right-hand side split", "bench_rhs.py", []),
     ("Scaling with blades and Gauss points", "bench_scaling.py", ["--plot", "docs/figures/perf_scaling.png"]),
+    ("Cost per rotor", "bench_rotors.py", ["--write", "docs/performance.md"]),
     ("The paper's flight: warm, cold, memory", "bench_flight.py", ["--runs", "3"]),
     ("The flight against the baseline commit, side by side", "bench_baseline.py", ["--runs", "5"]),
     ("Flight sweeps on 2 Dask workers against the series", "bench_sweep.py", []),

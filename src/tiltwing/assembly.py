@@ -27,7 +27,7 @@ Model = namedtuple("Model", ["addr", "tree", "air", "rotor", "wing", "fuselage",
 
 Work = namedtuple("Work", [
     "tree_data", "f_app", "n_app", "q_joint",  # multibody data and the applied loads (world; joint forces)
-    "blades", "blade_loads", "air", "disk", "tmp",  # rotor and airframe intermediates
+    "blades", "blade_loads", "air", "disk", "slip", "tmp",  # rotor and airframe intermediates (disk, slip: per rotor)
     "gamma", "qddot", "lam",  # driven solve
     "u", "u_external", "ydot", "diag",  # inputs, derivatives, outputs
     "k1", "k2", "k3", "k4", "ytmp",  # RK4 stages (timeloop.py)
@@ -35,14 +35,15 @@ Work = namedtuple("Work", [
 
 
 def make_work(m: Model, n_diag: int) -> Work:
-    nq, nb = len(m.addr.drive), len(m.addr.blade)
+    nq, nb, nr = len(m.addr.drive), len(m.addr.blade), len(m.addr.hubs)
     npts, ny = m.rotor.sections.weight.shape[0], m.addr.n_y
     z = np.zeros
     return Work(
         tree_data=mb.make_data(nq), f_app=z((nq, 3)), n_app=z((nq, 3)), q_joint=z(nq),
         blades=BladeKinematics(R=z((nb, 3, 3)), v=z((nb, 3)), w=z((nb, 3))),
         blade_loads=BladeLoads(F=z((nb, 3)), M=z((nb, 3)), sec=z((nb, npts, 8))),
-        air=BladeAir(v=z((nb, 3)), dv=z((nb, 3))), disk=z((3, 3)), tmp=z((9, 3)),
+        air=BladeAir(v=z((nb, 3)), dv=z((nb, 3))), disk=z((nr, 3, 3)), slip=z((nr, 2)),
+        tmp=z((9, 3)),
         gamma=z(nq), qddot=z(nq), lam=z(nq),
         u=z(len(INPUTS)), u_external=z(len(INPUTS)), ydot=z(ny), diag=z(n_diag),
         k1=z(ny), k2=z(ny), k3=z(ny), k4=z(ny), ytmp=z(ny),

@@ -113,7 +113,8 @@ def thrust_demand(m, w, y, r):
     T_cmd, T_raw, wspd = thrust_command(
         c.thrust_law, y[a.q + a.tilt], r.yc, yc_d, yc_dd, y[a.q + a.z], y[a.qdot + a.z], y[a.control],
         y[a.control + 1], y[a.qdot + a.x], g[OUT.wing_Fx] + g[OUT.fus_Fx], g[OUT.wing_Fz] + g[OUT.fus_Fz])
-    CT_cmd = thrust_coefficient(T_cmd, m.air.rho, m.rotor.radius, y[a.qdot + a.azimuth])
+    # the mean rotor's share of the commanded thrust (OUT.CT is the mean rotor's)
+    CT_cmd = thrust_coefficient(T_cmd / len(a.hubs), m.air.rho, m.rotor.radius, y[a.qdot + a.azimuth])
     g[OUT.thrust_cmd] = T_cmd
     g[OUT.thrust_raw] = T_raw
     g[OUT.CT_cmd] = CT_cmd

@@ -224,11 +224,14 @@ class Monitor:
                       ("azimuth_drift", np.abs(q[:, ad.azimuth] - g[:, D["psi_sched"]]), "rotor azimuth",
                        lim.drift_rad)]
             cyclic = self.model.rotor.cyclic_omega > 0.0
-            spread = pitch_spread(theta, q[:, ad.azimuth], sim.work.u, cyclic)
             tol = max(lim.drift_rad, CYCLIC_TRACKING_RAD) if cyclic else lim.drift_rad
-            for k in range(1, nb):
-                drifts.append((f"pitch_drift[blade {k}]", np.abs(spread[:, k] - spread[:, 0]), f"pitch of blade {k}",
-                               tol))
+            rb = ad.rotor_blade  # each rotor's blades against its own first blade, on its own azimuth
+            for r in range(lay.n_rotors):
+                b0, b1 = int(rb[r]), int(rb[r + 1])
+                spread = pitch_spread(theta[:, b0:b1], q[:, ad.azimuths[r]], sim.work.u, cyclic)
+                for k in range(b0 + 1, b1):
+                    drifts.append((f"pitch_drift[blade {k}]", np.abs(spread[:, k - b0] - spread[:, 0]),
+                                   f"pitch of blade {k}", tol))
             for name, a, what, tol in drifts:
                 i = first(a > tol)
                 if i is not None:

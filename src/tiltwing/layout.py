@@ -7,25 +7,32 @@ namedtuple of ints and int arrays, the compiled face of the layout), Python read
 
 State vector (blocks in this order, offsets from the declared sizes):
 
-    y = [ q (n_q) | qdot (n_q) | aero (n_b n_p 8) | inflow (1 or 3) | control (2) ]
+    y = [ q (n_q) | qdot (n_q) | aero (n_b n_p 8) | inflow (n_r x (1 or 3)) | control (2) ]
 
     q, qdot   joint coordinates and rates, in the tree's body order (names: x, z, delta, psi, beta_k,
-              theta_k, zeta_k); units m, rad and m/s, rad/s
+              theta_k, zeta_k; with several rotors psi_r, beta_r_k, ..., multibody/tiltwing_tree.rotor_name);
+              units m, rad and m/s, rad/s
     aero      Beddoes-Leishman section states of blade k, Gauss point j, state s at aero + 8 (k n_p + j) + s
               (the count aero/section.py declares, N_SECTION_STATES; dimensionless; aero/section.py and
-              aero/dynamic_stall.py)
-    inflow    uniform induced velocity v0 (m/s; inflow/pitt_peters.py), or the three Pitt-Peters states
-              v0, v1c, v1s (m/s, shaft axes; inflow/three_state.py)
+              aero/dynamic_stall.py); n_b counts the blades of every rotor, rotor by rotor (rotor r's blades
+              are rotor_blade[r] .. rotor_blade[r + 1] - 1)
+    inflow    per rotor r at inflow + r n_inflow: uniform induced velocity v0 (m/s; inflow/pitt_peters.py), or
+              the three Pitt-Peters states v0, v1c, v1s (m/s, shaft axes; inflow/three_state.py)
     control   speed command U_c (m/s) and its rate U_c_dot (m/s^2) (control/command_filter.py)
 
 Plant inputs u (INPUTS): the accelerations of the driving constraints, rad/s^2 --
-``collective`` drives every blade's pitch theta_k, ``tilt`` the wing tilt delta, ``rotor`` the azimuth psi --
-and the swashplate cyclic angles ``cyclic_c``, ``cyclic_s`` (rad: theta_k = theta0 + theta1c cos psi_k +
-theta1s sin psi_k, tracked by the pitch drive on top of the collective acceleration; plant.cyclic_pitch_drive).
+``collective`` drives every blade's pitch theta_k, ``tilt`` the wing tilt delta, ``rotor`` every rotor's azimuth
+psi_r (the rotors are cross-shafted: one speed) -- the swashplate cyclic angles ``cyclic_c``, ``cyclic_s`` (rad:
+theta_k = theta0 + theta1c cos psi_k + theta1s sin psi_k, tracked by the pitch drive on top of the collective
+acceleration; plant.cyclic_pitch_drive), and ``collective_diff`` (rad/s^2), the differential collective
+acceleration, added to rotor r's blades times its gain (plant.Rotor.differential; 0 for the paper's rotor).
 A coordinate is free, clamped (a rig holds it: zero acceleration) or driven by one input (``Addresses.drive``).
 
 Outputs (OUTPUTS): the diagnostics of one evaluation, in ``Work.diag``; then the pitch-link moment of each
-blade. Their units are in results.py.
+blade; then ROTOR_OUTPUTS for each rotor (rotor r's output j at rotor_out + N_ROTOR_OUT r + j). With several
+rotors the OUTPUTS thrust, rotor_Fx, rotor_Fz, rotor_H, shaft_torque and rotor_power are totals over the
+rotors, CT is the mean rotor's (of the mean thrust) and mu the mean; the other rotor outputs are rotor 0's.
+Their units are in results.py.
 """
 
 from __future__ import annotations
@@ -36,6 +43,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .aero.section import N_SECTION_STATES
+from .multibody.tiltwing_tree import rotor_name
 
 BLOCK_DOC = {
     "q": ("joint coordinates (table below)", "m, rad"),
@@ -48,11 +56,12 @@ BLOCK_DOC = {
     "control": ("speed command U_c, then its rate U_c_dot", "m/s, m/s^2"),
 }
 
-INPUTS = ("collective", "tilt", "rotor", "cyclic_c", "cyclic_s")
+INPUTS = ("collective", "tilt", "rotor", "cyclic_c", "cyclic_s", "collective_diff")
 Inputs = namedtuple("Inputs", INPUTS)
 IN = Inputs(*range(len(INPUTS)))
-"""Input addresses: IN.collective, IN.tilt, IN.rotor (rad/s^2), IN.cyclic_c, IN.cyclic_s (rad)."""
-INPUT_UNITS = ("rad/s^2", "rad/s^2", "rad/s^2", "rad", "rad")
+"""Input addresses: IN.collective, IN.tilt, IN.rotor (rad/s^2), IN.cyclic_c, IN.cyclic_s (rad),
+IN.collective_diff (rad/s^2)."""
+INPUT_UNITS = ("rad/s^2", "rad/s^2", "rad/s^2", "rad", "rad", "rad/s^2")
 
 DRIVE_FREE, DRIVE_CLAMPED = -1, -2
 """``Addresses.drive`` of a free coordinate and of one a rig clamps; >= 0 is the input that drives it."""
@@ -78,7 +87,16 @@ N_OUT = len(OUTPUTS)
 PITCH_LINK_OUT = N_OUT
 """Work.diag[PITCH_LINK_OUT + k] is the pitch-link moment of blade k."""
 
-#: declared state counts of the modules (aero: per section point; inflow: per rotor; control: the flight
+ROTOR_OUTPUTS = ("thrust", "CT", "shaft_torque", "power", "v0", "V_ax", "V_ip", "hub_Mc", "hub_Ls", "wake_azimuth",
+                 "Fx", "Fy", "Fz", "Mx", "My", "Mz", "Qx", "Qy", "Qz")
+"""Per rotor: thrust along its shaft (N), C_T, shaft torque (its azimuth drive's multiplier, N m), shaft power (W),
+v0, V_ax, V_ip (m/s), hub moments M_c, L_s (N m), the azimuth of its wake (rad); its aerodynamic force F (N) and moment M about the wing pivot
+(N m), world; and the reaction torque of its drive on the wing, Q = -lambda_psi u_psi (N m, world)."""
+RotorOutputs = namedtuple("RotorOutputs", ROTOR_OUTPUTS)
+ROUT = RotorOutputs(*range(len(ROTOR_OUTPUTS)))
+N_ROTOR_OUT = len(ROTOR_OUTPUTS)
+
+#: declared state counts of the modules (aero: per section point; inflow: per rotor (times the rotors); control: the flight
 #: controller's speed-command filter)
 AERO_STATES_PER_POINT = N_SECTION_STATES
 INFLOW_STATES = (1, 3)  # the uniform model, the three-state model
@@ -86,11 +104,14 @@ CONTROL_STATES = 2
 
 Addresses = namedtuple(
     "Addresses",
-    ["fuselage", "wing", "hub", "blade",  # bodies (blade: (n_b,) int64)
-     "x", "z", "tilt", "azimuth", "flap", "pitch", "lag",  # coordinates (flap, pitch, lag: (n_b,) int64)
+    ["fuselage", "wing", "hub", "blade",  # bodies (hub: rotor 0's; blade: (n_b,) int64, every rotor's)
+     "x", "z", "tilt", "azimuth", "flap", "pitch", "lag",  # coordinates (azimuth: rotor 0's; flap, pitch, lag:
+     #                                                       (n_b,) int64, every rotor's blades)
      "drive", "driven",  # (n_q,) int64: input per coordinate (DRIVE_*); 1 where driven or clamped
      "q", "qdot", "aero", "inflow", "control", "n_y",  # state block offsets and size
-     "n_inflow"],  # inflow states: 1 (uniform) or 3 (three-state Pitt-Peters)
+     "n_inflow",  # inflow states per rotor: 1 (uniform) or 3 (three-state Pitt-Peters)
+     "hubs", "azimuths", "rotor_blade",  # (n_r,) hub bodies and azimuths; (n_r + 1,) first blade of each rotor
+     "rotor_out"],  # offset of the per-rotor outputs in Work.diag
 )
 
 
@@ -105,26 +126,31 @@ class Layout:
     clamped: tuple = ()
     section_radii: np.ndarray = field(default=None, compare=False)  #: Gauss point radii (m): the section axis
     static_z: float = 0.0  #: z of the fuselage at rest on the gear (m): the origin of the altitude output
-    n_inflow: int = 1  #: inflow states (1 or 3)
+    n_inflow: int = 1  #: inflow states per rotor (1 or 3)
+    rotor_blades: tuple = ()  #: blades of each rotor (they sum to n_blades); () = one rotor
     blocks: dict = field(default_factory=dict, compare=False)
     addr: Addresses = field(default=None, compare=False)
 
     @classmethod
     def build(cls, bodies, coordinates, n_blades: int, n_points: int, clamped=(), section_radii=None,
-              static_z: float = 0.0, n_inflow: int = 1) -> "Layout":
+              static_z: float = 0.0, n_inflow: int = 1, rotor_blades=()) -> "Layout":
+        """n_blades: every rotor's blades together; rotor_blades: the blades of each rotor (() = one rotor)."""
         if n_inflow not in INFLOW_STATES:
             raise ValueError(f"n_inflow = {n_inflow}: the inflow models have {INFLOW_STATES} states")
+        rotor_blades = tuple(int(n) for n in rotor_blades) or (int(n_blades),)
+        if sum(rotor_blades) != n_blades:
+            raise ValueError(f"rotor_blades {rotor_blades} do not sum to n_blades = {n_blades}")
         bodies, coordinates = tuple(bodies), tuple(coordinates)
         nq = len(coordinates)
-        sizes = dict(q=nq, qdot=nq, aero=AERO_STATES_PER_POINT * n_blades * n_points, inflow=n_inflow,
-                     control=CONTROL_STATES)
+        sizes = dict(q=nq, qdot=nq, aero=AERO_STATES_PER_POINT * n_blades * n_points,
+                     inflow=n_inflow * len(rotor_blades), control=CONTROL_STATES)
         blocks, start = {}, 0
         for name, n in sizes.items():
             blocks[name] = slice(start, start + n)
             start += n
         radii = np.zeros(n_points) if section_radii is None else np.asarray(section_radii, float)
         lay = cls(bodies, coordinates, n_blades, n_points, tuple(clamped), radii, float(static_z), int(n_inflow),
-                  blocks)
+                  rotor_blades, blocks)
         object.__setattr__(lay, "addr", lay._addresses(start))
         return lay
 
@@ -134,9 +160,25 @@ class Layout:
     def coordinate(self, name: str) -> int:
         return _find(self.coordinates, name, "coordinate")
 
+    @property
+    def n_rotors(self) -> int:
+        return len(self.rotor_blades)
+
+    def rotor_names(self, base: str) -> list[str]:
+        """Rotor r's name of ``base`` (hub, psi), r = 0..n_r-1 (multibody/tiltwing_tree.rotor_name)."""
+        return [rotor_name(base, r, self.n_rotors) for r in range(self.n_rotors)]
+
+    def blade_names(self, base: str) -> list[str]:
+        """Every blade's name of ``base`` (beta, theta, zeta, blade), rotor by rotor."""
+        return [rotor_name(base, r, self.n_rotors, k) for r, nb in enumerate(self.rotor_blades) for k in range(nb)]
+
     def blade_coordinates(self, joint: str) -> np.ndarray:
-        """Indices of beta_k, theta_k or zeta_k for k = 0..n_b-1 (joint = 'beta', 'theta', 'zeta')."""
-        return np.array([self.coordinate(f"{joint}_{k}") for k in range(self.n_blades)], np.int64)
+        """Indices of beta_k, theta_k or zeta_k of every blade, rotor by rotor (joint = 'beta', 'theta', 'zeta')."""
+        return np.array([self.coordinate(n) for n in self.blade_names(joint)], np.int64)
+
+    def rotor_output(self, r: int, name: str) -> int:
+        """Index in Work.diag of rotor r's output ``name`` (ROTOR_OUTPUTS)."""
+        return self.addr.rotor_out + N_ROTOR_OUT * r + ROTOR_OUTPUTS.index(name)
 
     def q_index(self, name: str):
         """Index of a coordinate by name, or the indices (n_b,) of a blade joint ('beta', 'theta', 'zeta')."""
@@ -158,26 +200,30 @@ class Layout:
 
     @property
     def n_diag(self) -> int:
-        return N_OUT + self.n_blades
+        return N_OUT + self.n_blades + N_ROTOR_OUT * self.n_rotors
 
     def _addresses(self, n_y: int) -> Addresses:
         nq = self.n_q
         drive = np.full(nq, DRIVE_FREE, np.int64)
         drive[self.blade_coordinates("theta")] = IN.collective
         drive[self.coordinate("delta")] = IN.tilt
-        drive[self.coordinate("psi")] = IN.rotor
+        azimuths = np.array([self.coordinate(n) for n in self.rotor_names("psi")], np.int64)
+        drive[azimuths] = IN.rotor
         for name in self.clamped:
             drive[self.coordinate(name)] = DRIVE_CLAMPED
         b = self.blocks
+        hubs = np.array([self.body(n) for n in self.rotor_names("hub")], np.int64)
         return Addresses(
-            fuselage=self.body("fuselage"), wing=self.body("wing"), hub=self.body("hub"),
-            blade=np.array([self.body(f"blade_{k}") for k in range(self.n_blades)], np.int64),
+            fuselage=self.body("fuselage"), wing=self.body("wing"), hub=int(hubs[0]),
+            blade=np.array([self.body(n) for n in self.blade_names("blade")], np.int64),
             x=self.coordinate("x"), z=self.coordinate("z"), tilt=self.coordinate("delta"),
-            azimuth=self.coordinate("psi"), flap=self.blade_coordinates("beta"),
+            azimuth=int(azimuths[0]), flap=self.blade_coordinates("beta"),
             pitch=self.blade_coordinates("theta"), lag=self.blade_coordinates("zeta"),
             drive=drive, driven=(drive != DRIVE_FREE).astype(np.int64),
             q=b["q"].start, qdot=b["qdot"].start, aero=b["aero"].start, inflow=b["inflow"].start,
-            control=b["control"].start, n_y=n_y, n_inflow=self.n_inflow)
+            control=b["control"].start, n_y=n_y, n_inflow=self.n_inflow, hubs=hubs, azimuths=azimuths,
+            rotor_blade=np.concatenate([[0], np.cumsum(self.rotor_blades)]).astype(np.int64),
+            rotor_out=N_OUT + self.n_blades)
 
     def state_names(self) -> list[str]:
         """A readable name for every component of y."""
@@ -185,14 +231,17 @@ class Layout:
         for k in range(self.n_blades):
             for j in range(self.n_points):
                 names += [f"aero state {s} of blade {k} at point {j}" for s in range(AERO_STATES_PER_POINT)]
-        names += ["induced velocity v0"]
-        if self.n_inflow == 3:
-            names += ["induced velocity cosine harmonic v1c", "induced velocity sine harmonic v1s"]
+        for r in range(self.n_rotors):
+            of = "" if self.n_rotors == 1 else f" of rotor {r}"
+            names += [f"induced velocity v0{of}"]
+            if self.n_inflow == 3:
+                names += [f"induced velocity cosine harmonic v1c{of}", f"induced velocity sine harmonic v1s{of}"]
         names += ["speed command U_c", "speed command rate U_c_dot"]
         return names
 
     def output_names(self) -> list[str]:
-        return list(OUTPUTS) + [f"pitch_link_moment[{k}]" for k in range(self.n_blades)]
+        return (list(OUTPUTS) + [f"pitch_link_moment[{k}]" for k in range(self.n_blades)]
+                + [f"rotor{r}_{o}" for r in range(self.n_rotors) for o in ROTOR_OUTPUTS])
 
     def aero_states(self, y: np.ndarray) -> np.ndarray:
         """The aero block of y (..., n_y) as (..., n_b, n_p, AERO_STATES_PER_POINT), a view."""
@@ -203,7 +252,8 @@ class Layout:
 def layout_markdown(layout: Layout, coordinate_doc: dict) -> str:
     """The state blocks and the coordinates of a layout as two markdown tables (docs/model.md is generated from
     it: ``python -m tiltwing.layout``)."""
-    lines = [f"n_y = {layout.n_y} for {layout.n_blades} blades and {layout.n_points} Gauss points.", "",
+    rotors = "" if layout.n_rotors == 1 else f" on {layout.n_rotors} rotors"
+    lines = [f"n_y = {layout.n_y} for {layout.n_blades} blades{rotors} and {layout.n_points} Gauss points.", "",
              "| block | index | size | content | unit |", "|---|---|---|---|---|"]
     for name, sl in layout.blocks.items():
         content, unit = BLOCK_DOC[name]
@@ -211,11 +261,13 @@ def layout_markdown(layout: Layout, coordinate_doc: dict) -> str:
     lines += ["", "| q index | name | meaning | unit |", "|---|---|---|---|"]
     for i, name in enumerate(layout.coordinates):
         meaning, unit = coordinate_doc[name.split("_")[0]]
+        if layout.n_rotors > 1 and name.count("_") >= 1 and name.split("_")[0] in ("psi", "beta", "theta", "zeta"):
+            meaning = f"rotor {name.split('_')[1]}: {meaning}"
         lines.append(f"| `{i}` | `{name}` | {meaning} | {unit} |")
     lines += ["", "| input | drives | unit |", "|---|---|---|"]
     for i, name in enumerate(INPUTS):
         driven = [c for c, d in zip(layout.coordinates, layout.addr.drive) if d == i]
-        if name.startswith("cyclic"):
+        if name.startswith("cyclic") or name == "collective_diff":
             driven = [c for c in layout.coordinates if c.startswith("theta")]
         lines.append(f"| `{name}` | {', '.join(f'`{c}`' for c in driven)} | {INPUT_UNITS[i]} |")
     return "\n".join(lines) + "\n"

@@ -69,9 +69,10 @@ def build_layout(ac: Aircraft, sc: Scenario, order: str = "by_blade") -> Layout:
 def _layout(tree, ac: Aircraft, sc: Scenario) -> Layout:
     clamped = ("x", "z", "delta") if sc.rig.mode == "whirl_tower" else ()
     radii, _ = gauss_points(ac.rotor.root_cutout_m, ac.rotor.radius_m, ac.rotor.gauss_points)
-    return Layout.build(tree.body_names, tree.coordinate_names, ac.rotor.blades, ac.rotor.gauss_points,
+    counts = ac.rotor_blade_counts
+    return Layout.build(tree.body_names, tree.coordinate_names, sum(counts), ac.rotor.gauss_points,
                         clamped=clamped, section_radii=radii, static_z=static_deflection_m(ac, sc),
-                        n_inflow=INFLOW_STATE_COUNT[ac.rotor.inflow])
+                        n_inflow=INFLOW_STATE_COUNT[ac.rotor.inflow], rotor_blades=counts)
 
 
 def air_group(ac: Aircraft, sc: Scenario) -> Air:
@@ -87,20 +88,25 @@ def rotor_group(ac: Aircraft, cyclic_omega: float = 0.0) -> Rotor:
     pos[:, 0] = radii - ac.blade_cm_radius_m  # on the pitch axis, from the blade CM
     sections = RotorSections(chord=r.chord_m, r=pos, twist=np.array([r.twist_at_rad(x) for x in radii]),
                              weight=np.ascontiguousarray(weights, float))
+    # a clockwise rotor's blade frame has e1 = -r (multibody/tiltwing_tree.py): its sections lie along -e1
+    sections_cw = sections._replace(r=np.ascontiguousarray(-pos))
     airfoil = airfoil_model(load_airfoil(r.airfoil))
     opts = SectionOptions(tc_factor=r.bl_time_constant_factor, fade_speed=r.low_speed_fade_m_s,
                           blend_lo=r.blend_start_deg * DEG, blend_hi=r.blend_end_deg * DEG,
                           dynamic_stall=1.0 if r.dynamic_stall else 0.0)
     return Rotor(radius=r.radius_m, solidity=r.solidity, lift_slope=lift_slope(airfoil), sections=sections,
                  airfoil=airfoil, section_options=opts, apparent_mass=apparent_mass(r.apparent_mass),
-                 cm_radius=ac.blade_cm_radius_m, cyclic_omega=float(cyclic_omega))
+                 cm_radius=ac.blade_cm_radius_m, cyclic_omega=float(cyclic_omega),
+                 spin=np.array([p.spin for p in ac.rotor_places] or [1], float),
+                 differential=np.array(ac.rotor_differentials, float), sections_cw=sections_cw)
 
 
 def wing_group(ac: Aircraft) -> Wing:
     w = ac.wing
     return Wing(ac=np.array(w.aero_centre_offset_m, float), area=w.area_m2, chord=w.chord_m,
                 airfoil=airfoil_model(load_airfoil(w.airfoil)), slipstream=bool(w.slipstream), span=w.span_m,
-                rotor_station=w.rotor_station_m, slip_distance=ac.slipstream_distance_m)
+                rotor_station=np.array(ac.rotor_stations_m, float), slip_distance=ac.slipstream_distance_m,
+                slip_lever=np.array([p.station for p in ac.rotor_places] or [0.0], float) - w.aero_centre_offset_m[1])
 
 
 def structure_group(ac: Aircraft) -> Structure:
@@ -175,13 +181,14 @@ def initial_state(m: Model, layout: Layout, ac: Aircraft, sc: Scenario) -> np.nd
     q, qd = y[layout.blocks["q"]], y[layout.blocks["qdot"]]
     a, rig = layout.addr, sc.rig
     q[a.z] = layout.static_z
-    flap = np.array(rig.initial_flap_deg or [0.0] * layout.n_blades) * DEG
-    lag = np.array(rig.initial_lag_deg or [0.0] * layout.n_blades) * DEG
+    nr = layout.n_rotors  # the rig's angles are the first rotor's, repeated on every rotor
+    flap = np.tile(np.array(rig.initial_flap_deg or [0.0] * layout.rotor_blades[0]) * DEG, nr)[:layout.n_blades]
+    lag = np.tile(np.array(rig.initial_lag_deg or [0.0] * layout.rotor_blades[0]) * DEG, nr)[:layout.n_blades]
     q[a.flap], q[a.lag], q[a.pitch] = flap, lag, initial_collective(m)
     if m.schedule.rotor_held:
-        qd[a.azimuth] = m.schedule.omega_f
-    # the cyclic reference of plant.cyclic_pitch_drive at psi = 0 (the blades start on it)
-    psi_k = 2.0 * np.pi * np.arange(layout.n_blades) / layout.n_blades
+        qd[a.azimuths] = m.schedule.omega_f
+    # the cyclic reference of plant.cyclic_pitch_drive at psi = 0 (the blades start on it), rotor by rotor
+    psi_k = np.concatenate([2.0 * np.pi * np.arange(n) / n for n in layout.rotor_blades])
     t1c, t1s = m.control.cyclic_c, m.control.cyclic_s
     if t1c != 0.0 or t1s != 0.0:
         q[a.pitch] += t1c * np.cos(psi_k) + t1s * np.sin(psi_k)
@@ -211,13 +218,18 @@ def layout_doc() -> str:
 
 def write_layout_doc(path) -> None:
     """Replace the generated block of ``path`` (between the LAYOUT_DOC markers) with ``layout_doc()``."""
+    replace_generated(path, LAYOUT_DOC_BEGIN, LAYOUT_DOC_END, layout_doc())
+
+
+def replace_generated(path, begin: str, end: str, block: str) -> None:
+    """Replace what lies between the lines ``begin`` and ``end`` of the file ``path`` with ``block``."""
     from pathlib import Path
 
     p = Path(path)
     text = p.read_text(encoding="utf-8")
-    head, rest = text.split(LAYOUT_DOC_BEGIN, 1)
-    _, tail = rest.split(LAYOUT_DOC_END, 1)
-    p.write_text(f"{head}{LAYOUT_DOC_BEGIN}\n{layout_doc()}{LAYOUT_DOC_END}{tail}", encoding="utf-8")
+    head, rest = text.split(begin, 1)
+    _, tail = rest.split(end, 1)
+    p.write_text(f"{head}{begin}\n{block}{end}{tail}", encoding="utf-8")
 
 
 if __name__ == "__main__":

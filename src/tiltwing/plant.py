@@ -35,14 +35,14 @@ from collections import namedtuple
 
 from numba import njit
 
-from .aero.blade_element import blade_element_loads
+from .aero.blade_element import BladeAir, BladeKinematics, BladeLoads, blade_element_loads
 from .aero.fuselage import fuselage_drag
 from .aero.slipstream import immersed_fraction, slipstream_velocity
 from .aero.wing import wing_loads
 from .control.collective import advance_ratio, thrust_coefficient
 from .inflow.pitt_peters import inflow_rate
 from .inflow.three_state import three_state_rate
-from .layout import AERO_STATES_PER_POINT as NS, IN, OUT, PITCH_LINK_OUT
+from .layout import AERO_STATES_PER_POINT as NS, IN, N_ROTOR_OUT, OUT, PITCH_LINK_OUT, ROUT
 from .multibody import kernels as mb
 from .structure import flap_stop_moment, gear_forces, lag_damper_moment
 
@@ -53,15 +53,20 @@ Air = namedtuple("Air", ["rho", "a_sound", "gravity", "wind", "vacuum"])
 """density (kg/m^3), speed of sound (m/s), gravity vector (3,) and wind (3,) (m/s^2, m/s, inertial);
 vacuum: no aerodynamic loads at all (a rig)."""
 Rotor = namedtuple("Rotor", ["radius", "solidity", "lift_slope", "sections", "airfoil", "section_options",
-                             "apparent_mass", "cm_radius", "cyclic_omega"])
+                             "apparent_mass", "cm_radius", "cyclic_omega", "spin", "differential",
+                             "sections_cw"])
 """radius R (m), solidity, lift-curve slope (1/rad), aero.RotorSections, aero.Airfoil, aero.SectionOptions,
 Pitt-Peters apparent-mass factor M11 (inflow), blade CM radius (m), natural frequency of the cyclic pitch
-tracking law (rad/s; 0: no cyclic, every blade follows the collective alone, the paper's pitch drive)."""
+tracking law (rad/s; 0: no cyclic, every blade follows the collective alone, the paper's pitch drive); per rotor
+(n_r,): spin s_r (+1 counter-clockwise seen from +n, -1 clockwise) and the gain of the differential collective;
+the sections of a clockwise rotor's blades (its blade frame has e1 = -r: the radial positions negated). Every
+rotor has the same blade design."""
 Wing = namedtuple("Wing", ["ac", "area", "chord", "airfoil", "slipstream", "span", "rotor_station",
-                           "slip_distance"])
+                           "slip_distance", "slip_lever"])
 """aerodynamic centre from the pivot in the wing frame (3,) (m), area (m^2), chord (m), aero.Airfoil; the
-slipstream on the wing (bool), span (m), spanwise station of the rotor (m), distance along the shaft from the
-disk to the aerodynamic centre (m)."""
+slipstream on the wing (bool), span (m), spanwise station of each rotor (n_r,) (m), distance along the shaft
+from the disk to the aerodynamic centre (m), spanwise offset (n_r,) of each rotor's hub from the aerodynamic
+centre (wing y, m): where its immersed part's force acts."""
 Fuselage = namedtuple("Fuselage", ["f_x", "f_z"])
 """flat-plate areas along X and Z (m^2)."""
 Structure = namedtuple("Structure", ["c_lag", "k_lag", "beta_droop", "beta_up", "k_stop", "c_stop"])
@@ -89,50 +94,60 @@ def kinematics(m, w, y):
 
 
 @njit(cache=True, _nrt=False)
-def disk_axes(m, w):
-    """The shaft n and the disk's non-rotating azimuth axes into w.disk rows 0-2: e_0 (psi = 0: the wing's -x,
-    aft in helicopter mode) and e_90 = n x e_0 (psi = 90 deg, the advancing side in forward flight)."""
-    d, e = w.tree_data, w.disk
-    n, Rw = d.u[m.addr.hub], d.R[m.addr.wing]
+def disk_axes(m, w, r):
+    """Rotor r's shaft n = s_r u_hub (u_hub its hub's joint axis, s_r its spin) and its disk's non-rotating
+    azimuth axes into w.disk[r] rows 0-2: e_0 (psi = 0: the wing's -x, aft in helicopter mode) and
+    e_90 = n x e_0 (psi = 90 deg, the advancing side of a counter-clockwise rotor in forward flight). The same
+    geometric axes serve a clockwise rotor: the inflow and the hub moments are those of a non-rotating disk."""
+    d, e = w.tree_data, w.disk[r]
+    s = m.rotor.spin[r]
+    u, Rw = d.u[m.addr.hubs[r]], d.R[m.addr.wing]
     for c in range(3):
-        e[0, c] = n[c]
+        e[0, c] = s * u[c]
         e[1, c] = -Rw[c, 0]
+    n = e[0]
     e[2, 0] = n[1] * e[1, 2] - n[2] * e[1, 1]
     e[2, 1] = n[2] * e[1, 0] - n[0] * e[1, 2]
     e[2, 2] = n[0] * e[1, 1] - n[1] * e[1, 0]
 
 
 @njit(cache=True, _nrt=False)
-def blade_air(m, w, y):
-    """The air along each blade into w.air: wind - v(r, psi_k) n with v = v0 + (r/R)(v1c cos psi_k + v1s sin
-    psi_k) (inflow/three_state.py); the uniform model has v1c = v1s = 0 and dv = 0."""
-    a, d, e = m.addr, w.tree_data, w.disk
-    v0 = y[a.inflow]
-    v1c = y[a.inflow + 1] if a.n_inflow == 3 else 0.0
-    v1s = y[a.inflow + 2] if a.n_inflow == 3 else 0.0
-    for k in range(len(a.blade)):
+def blade_air(m, w, y, r):
+    """The air along rotor r's blades into w.air: wind - v(r, psi_k) n with v = v0 + (r/R)(v1c cos psi_k + v1s
+    sin psi_k) (inflow/three_state.py); the uniform model has v1c = v1s = 0 and dv = 0. A clockwise rotor's
+    blade frame has e1 = -r, so its radial axis and its outboard gradient carry the spin s_r."""
+    a, d, e = m.addr, w.tree_data, w.disk[r]
+    s = m.rotor.spin[r]
+    i0 = a.inflow + r * a.n_inflow
+    v0 = y[i0]
+    v1c = y[i0 + 1] if a.n_inflow == 3 else 0.0
+    v1s = y[i0 + 2] if a.n_inflow == 3 else 0.0
+    for k in range(a.rotor_blade[r], a.rotor_blade[r + 1]):
         slope = 0.0
         if a.n_inflow == 3:  # the blade's azimuth from its radial axis projected on the disk
             R = d.R[a.blade[k]]
-            cx = R[0, 0] * e[1, 0] + R[1, 0] * e[1, 1] + R[2, 0] * e[1, 2]
-            sx = R[0, 0] * e[2, 0] + R[1, 0] * e[2, 1] + R[2, 0] * e[2, 2]
+            cx = s * (R[0, 0] * e[1, 0] + R[1, 0] * e[1, 1] + R[2, 0] * e[1, 2])
+            sx = s * (R[0, 0] * e[2, 0] + R[1, 0] * e[2, 1] + R[2, 0] * e[2, 2])
             h = math.sqrt(cx * cx + sx * sx)
             if h > 0.0:
                 slope = (v1c * cx + v1s * sx) / (h * m.rotor.radius)
         vk = v0 + slope * m.rotor.cm_radius
+        ds = s * slope
         for c in range(3):
             w.air.v[k, c] = m.air.wind[c] - vk * e[0, c]
-            w.air.dv[k, c] = -slope * e[0, c]
+            w.air.dv[k, c] = -ds * e[0, c]
 
 
 @njit(cache=True, _nrt=False)
-def hub_flow(m, w):
-    """(V_ax, V_ip, cos psi_w, sin psi_w): the hub velocity relative to the air along n and in the disk plane
-    (m/s), and the azimuth psi_w of the in-plane flow's downstream direction (psi_w = 0 without in-plane flow)."""
-    a, d, e = m.addr, w.tree_data, w.disk
-    vh0 = d.v_o[a.hub, 0] - m.air.wind[0]
-    vh1 = d.v_o[a.hub, 1] - m.air.wind[1]
-    vh2 = d.v_o[a.hub, 2] - m.air.wind[2]
+def hub_flow(m, w, r):
+    """(V_ax, V_ip, cos psi_w, sin psi_w) of rotor r: its hub velocity relative to the air along n and in the
+    disk plane (m/s), and the azimuth psi_w of the in-plane flow's downstream direction (psi_w = 0 without
+    in-plane flow)."""
+    a, d, e = m.addr, w.tree_data, w.disk[r]
+    h = a.hubs[r]
+    vh0 = d.v_o[h, 0] - m.air.wind[0]
+    vh1 = d.v_o[h, 1] - m.air.wind[1]
+    vh2 = d.v_o[h, 2] - m.air.wind[2]
     V_ax = vh0 * e[0, 0] + vh1 * e[0, 1] + vh2 * e[0, 2]
     ip0, ip1, ip2 = vh0 - V_ax * e[0, 0], vh1 - V_ax * e[0, 1], vh2 - V_ax * e[0, 2]
     V_ip = math.sqrt(ip0 * ip0 + ip1 * ip1 + ip2 * ip2)
@@ -145,15 +160,15 @@ def hub_flow(m, w):
 
 
 @njit(cache=True, _nrt=False)
-def thrust_moments(m, w):
-    """(M_c, L_s) (N m): the first moments of the thrust distribution, sum dT r cos psi and sum dT r sin psi,
-    from the aerodynamic moment about the hub M_h = sum_k M_k + (c_k - o_hub) x F_k: M_c = -M_h . e_90,
-    L_s = M_h . e_0 (a thrust dT at r e_r gives r e_r x n dT)."""
-    a, d, e = m.addr, w.tree_data, w.disk
+def thrust_moments(m, w, r):
+    """(M_c, L_s) (N m) of rotor r: the first moments of the thrust distribution, sum dT r cos psi and
+    sum dT r sin psi, from the aerodynamic moment about the hub M_h = sum_k M_k + (c_k - o_hub) x F_k:
+    M_c = -M_h . e_90, L_s = M_h . e_0 (a thrust dT at r e_r gives r e_r x n dT)."""
+    a, d, e = m.addr, w.tree_data, w.disk[r]
     F, M = w.blade_loads.F, w.blade_loads.M
     h0 = h1 = h2 = 0.0
-    o = d.o[a.hub]
-    for k in range(len(a.blade)):
+    o = d.o[a.hubs[r]]
+    for k in range(a.rotor_blade[r], a.rotor_blade[r + 1]):
         b = a.blade[k]
         r0, r1, r2 = d.c[b, 0] - o[0], d.c[b, 1] - o[1], d.c[b, 2] - o[2]
         h0 += M[k, 0] + r1 * F[k, 2] - r2 * F[k, 1]
@@ -163,24 +178,32 @@ def thrust_moments(m, w):
 
 
 @njit(cache=True, _nrt=False)
-def apply_blade_loads(m, w, y, xadot):
-    """Blade-element loads at the blade CMs into the applied loads; returns (thrust, rotor Fx, rotor Fz) (N)."""
+def apply_blade_loads(m, w, y, xadot, r):
+    """Blade-element loads of rotor r at its blade CMs into the applied loads (a clockwise rotor with the
+    mirrored sections, Rotor.sections_cw); returns its (thrust, Fx, Fz) (N)."""
     a, d = m.addr, w.tree_data
-    nb, npts = len(a.blade), m.rotor.sections.weight.shape[0]
-    n = d.u[a.hub]
-    for k in range(nb):
+    b0, b1 = a.rotor_blade[r], a.rotor_blade[r + 1]
+    nb, npts = b1 - b0, m.rotor.sections.weight.shape[0]
+    n = w.disk[r, 0]
+    for k in range(b0, b1):
         b = a.blade[k]
         for c in range(3):
             w.blades.v[k, c] = d.v_c[b, c]
             w.blades.w[k, c] = d.omega[b, c]
             for e in range(3):
                 w.blades.R[k, c, e] = d.R[b, c, e]
-    xa = y[a.aero:a.aero + NS * nb * npts].reshape((nb, npts, NS))
-    blade_element_loads(w.blades, w.air, m.rotor.sections, m.rotor.airfoil, m.rotor.section_options,
-                        m.air.rho, m.air.a_sound, xa, xadot.reshape((nb, npts, NS)), w.blade_loads)
+    o0, o1 = a.aero + NS * npts * b0, a.aero + NS * npts * b1
+    xa = y[o0:o1].reshape((nb, npts, NS))
+    xd = xadot[NS * npts * b0:NS * npts * b1].reshape((nb, npts, NS))
+    kin = BladeKinematics(w.blades.R[b0:b1], w.blades.v[b0:b1], w.blades.w[b0:b1])
+    air = BladeAir(w.air.v[b0:b1], w.air.dv[b0:b1])
+    loads = BladeLoads(w.blade_loads.F[b0:b1], w.blade_loads.M[b0:b1], w.blade_loads.sec[b0:b1])
+    sections = m.rotor.sections if m.rotor.spin[r] > 0.0 else m.rotor.sections_cw
+    blade_element_loads(kin, air, sections, m.rotor.airfoil, m.rotor.section_options, m.air.rho,
+                        m.air.a_sound, xa, xd, loads)
     F = w.blade_loads.F
     thrust = rFx = rFz = 0.0
-    for k in range(nb):
+    for k in range(b0, b1):
         b = a.blade[k]
         for c in range(3):
             w.f_app[b, c] += F[k, c]
@@ -192,25 +215,82 @@ def apply_blade_loads(m, w, y, xadot):
 
 
 @njit(cache=True, _nrt=False)
-def rotor_loads(m, w, y, xadot):
-    """Stage 2: blade loads applied at the blade CMs; thrust, hub moments, hub flow and rotor forces into
-    w.diag."""
+def rotor_wrench(m, w, r, o):
+    """Rotor r's aerodynamic force (N) and its moment about the wing pivot (N m), world, into w.diag[o + ROUT.Fx
+    ...]: F = sum_k F_k, M = sum_k M_k + (c_k - o_pivot) x F_k."""
+    a, d, g = m.addr, w.tree_data, w.diag
+    F, M = w.blade_loads.F, w.blade_loads.M
+    p = d.o[a.wing]
+    f0 = f1 = f2 = h0 = h1 = h2 = 0.0
+    for k in range(a.rotor_blade[r], a.rotor_blade[r + 1]):
+        b = a.blade[k]
+        r0, r1, r2 = d.c[b, 0] - p[0], d.c[b, 1] - p[1], d.c[b, 2] - p[2]
+        f0 += F[k, 0]
+        f1 += F[k, 1]
+        f2 += F[k, 2]
+        h0 += M[k, 0] + r1 * F[k, 2] - r2 * F[k, 1]
+        h1 += M[k, 1] + r2 * F[k, 0] - r0 * F[k, 2]
+        h2 += M[k, 2] + r0 * F[k, 1] - r1 * F[k, 0]
+    g[o + ROUT.Fx] = f0
+    g[o + ROUT.Fy] = f1
+    g[o + ROUT.Fz] = f2
+    g[o + ROUT.Mx] = h0
+    g[o + ROUT.My] = h1
+    g[o + ROUT.Mz] = h2
+
+
+@njit(cache=True, _nrt=False)
+def one_rotor_loads(m, w, y, xadot, r):
+    """Rotor r's loads applied at its blade CMs; its outputs (ROTOR_OUTPUTS) into w.diag; returns its
+    (thrust, Fx, Fz) (N)."""
     a, g = m.addr, w.diag
-    disk_axes(m, w)
-    blade_air(m, w, y)
+    o = a.rotor_out + N_ROTOR_OUT * r
+    disk_axes(m, w, r)
+    blade_air(m, w, y, r)
     thrust = rFx = rFz = M_c = L_s = 0.0
+    if not m.air.vacuum:
+        thrust, rFx, rFz = apply_blade_loads(m, w, y, xadot, r)
+        M_c, L_s = thrust_moments(m, w, r)
+        rotor_wrench(m, w, r, o)
+    else:
+        for j in range(ROUT.Fx, ROUT.Mz + 1):
+            g[o + j] = 0.0
+    V_ax, V_ip, cw, sw = hub_flow(m, w, r)
+    Omega = y[a.qdot + a.azimuths[r]]
+    g[o + ROUT.thrust] = thrust
+    g[o + ROUT.CT] = thrust_coefficient(thrust, m.air.rho, m.rotor.radius, Omega)
+    g[o + ROUT.v0] = y[a.inflow + r * a.n_inflow]
+    g[o + ROUT.V_ax] = V_ax
+    g[o + ROUT.V_ip] = V_ip
+    g[o + ROUT.hub_Mc] = M_c
+    g[o + ROUT.hub_Ls] = L_s
+    g[o + ROUT.wake_azimuth] = math.atan2(sw, cw)
+    return thrust, rFx, rFz
+
+
+@njit(cache=True, _nrt=False)
+def rotor_loads(m, w, y, xadot):
+    """Stage 2: every rotor's blade loads applied at the blade CMs; per-rotor outputs, and the totals (thrust,
+    forces), the mean rotor's C_T and mu and rotor 0's inflow, hub flow and hub moments into w.diag."""
+    a, g = m.addr, w.diag
+    nr = len(a.hubs)
     if m.air.vacuum:
         for i in range(xadot.shape[0]):
             xadot[i] = 0.0
-    else:
-        thrust, rFx, rFz = apply_blade_loads(m, w, y, xadot)
-        M_c, L_s = thrust_moments(m, w)
-    V_ax, V_ip, cw, sw = hub_flow(m, w)
+    thrust = rFx = rFz = mu = 0.0
+    for r in range(nr):
+        T_r, Fx_r, Fz_r = one_rotor_loads(m, w, y, xadot, r)
+        thrust += T_r
+        rFx += Fx_r
+        rFz += Fz_r
+        o = a.rotor_out + N_ROTOR_OUT * r
+        mu += advance_ratio(g[o + ROUT.V_ip], y[a.qdot + a.azimuths[r]], m.rotor.radius)
+    o = a.rotor_out  # rotor 0
     Omega = y[a.qdot + a.azimuth]
-    v0 = y[a.inflow]
+    v0, V_ax, V_ip = g[o + ROUT.v0], g[o + ROUT.V_ax], g[o + ROUT.V_ip]
     g[OUT.thrust] = thrust
-    g[OUT.CT] = thrust_coefficient(thrust, m.air.rho, m.rotor.radius, Omega)
-    g[OUT.mu] = advance_ratio(V_ip, Omega, m.rotor.radius)
+    g[OUT.CT] = thrust_coefficient(thrust / nr, m.air.rho, m.rotor.radius, Omega)
+    g[OUT.mu] = mu / nr
     g[OUT.v0] = v0
     g[OUT.V_ax] = V_ax
     g[OUT.V_ip] = V_ip
@@ -220,9 +300,9 @@ def rotor_loads(m, w, y, xadot):
     g[OUT.v1c] = y[a.inflow + 1] if a.n_inflow == 3 else 0.0
     g[OUT.v1s] = y[a.inflow + 2] if a.n_inflow == 3 else 0.0
     g[OUT.wake_skew] = math.atan2(V_ip, abs(V_ax + v0)) if V_ip > NO_FLOW_M_S else 0.0
-    g[OUT.wake_azimuth] = math.atan2(sw, cw)
-    g[OUT.hub_Mc] = M_c
-    g[OUT.hub_Ls] = L_s
+    g[OUT.wake_azimuth] = g[o + ROUT.wake_azimuth]
+    g[OUT.hub_Mc] = g[o + ROUT.hub_Mc]
+    g[OUT.hub_Ls] = g[o + ROUT.hub_Ls]
 
 
 @njit(cache=True, _nrt=False)
@@ -240,15 +320,16 @@ def wing_point_flow(m, w, W, r):
 
 
 @njit(cache=True, _nrt=False)
-def slipstream_flow(m, w, W, W_slip):
-    """The immersed part's flow W_slip = W - v_s n (m/s, world); returns (immersed fraction f, v_s (m/s))
+def slipstream_flow(m, w, r, W, W_slip):
+    """Rotor r's immersed part's flow W_slip = W - v_s n (m/s, world); returns (immersed fraction f, v_s (m/s))
     (aero/slipstream.py). f = 0 and W_slip = W when the slipstream is off."""
-    g, n = w.diag, w.tree_data.u[m.addr.hub]
+    g, n = w.diag, w.disk[r, 0]
+    o = m.addr.rotor_out + N_ROTOR_OUT * r
     f = v_s = 0.0
     if m.wing.slipstream:
-        v_s, R_s = slipstream_velocity(g[OUT.v0], g[OUT.V_ax], m.wing.slip_distance, m.rotor.radius)
+        v_s, R_s = slipstream_velocity(g[o + ROUT.v0], g[o + ROUT.V_ax], m.wing.slip_distance, m.rotor.radius)
         if v_s > 0.0:
-            f = immersed_fraction(R_s, m.wing.rotor_station, m.wing.span)
+            f = immersed_fraction(R_s, m.wing.rotor_station[r], m.wing.span)
     for c in range(3):
         W_slip[c] = W[c] - v_s * n[c]
     return f, v_s
@@ -256,8 +337,10 @@ def slipstream_flow(m, w, W, W_slip):
 
 @njit(cache=True, _nrt=False)
 def wing_stage(m, w):
-    """Stage 3a: wing loads at the aerodynamic centre, the free part in the flight's wind and the immersed part
-    in the slipstream (f = 0: the paper's wing), applied to the wing body; lift, drag, alpha into diag."""
+    """Stage 3a: wing loads at the aerodynamic centre, the free part in the flight's wind and each rotor's
+    immersed part in its slipstream (f = 0: the paper's wing), applied to the wing body, an immersed part's
+    force at its rotor's spanwise station (Wing.slip_lever); lift, drag, alpha into diag (the slipstream's
+    alpha, speed and velocity: rotor 0's; the immersed fraction: the sum over the rotors)."""
     a, d, g = m.addr, w.tree_data, w.diag
     i = a.wing
     Rw = d.R[i]
@@ -268,15 +351,27 @@ def wing_stage(m, w):
     for c in range(3):
         c_hat[c] = Rw[c, 2]
         n_hat[c] = -Rw[c, 0]
-    f, v_s = slipstream_flow(m, w, W, W_s)
+    nr = len(a.hubs)
+    f = 0.0
+    for k in range(nr):
+        f_k, v_k = slipstream_flow(m, w, k, W, W_s)
+        w.slip[k, 0] = f_k
+        w.slip[k, 1] = v_k
+        f += f_k
     S, ch, af, rho = m.wing.area, m.wing.chord, m.wing.airfoil, m.air.rho
     alpha, _, _, _ = wing_loads(c_hat, n_hat, W, rho, S * (1.0 - f) if f > 0.0 else S, ch, af, Fw, Mw)
     alpha_s, V_s = 0.0, 0.0
-    if f > 0.0:
-        alpha_s, V_s, _, _ = wing_loads(c_hat, n_hat, W_s, rho, S * f, ch, af, F_s, M_s)
-        for c in range(3):
-            Fw[c] += F_s[c]
-            Mw[c] += M_s[c]
+    for k in range(nr):
+        if w.slip[k, 0] > 0.0:
+            slipstream_flow(m, w, k, W, W_s)
+            al, V, _, _ = wing_loads(c_hat, n_hat, W_s, rho, S * w.slip[k, 0], ch, af, F_s, M_s)
+            if k == 0:
+                alpha_s, V_s = al, V
+            lever = m.wing.slip_lever[k]
+            for c in range(3):
+                Fw[c] += F_s[c]
+                Mw[c] += M_s[c]
+                w.n_app[i, c] += lever * (Rw[(c + 1) % 3, 1] * F_s[(c + 2) % 3] - Rw[(c + 2) % 3, 1] * F_s[(c + 1) % 3])
     for c in range(3):
         w.f_app[i, c] += Fw[c]
     w.n_app[i, 0] += Mw[0] + r[1] * Fw[2] - r[2] * Fw[1]
@@ -286,7 +381,7 @@ def wing_stage(m, w):
     g[OUT.wing_alpha_slip] = alpha_s
     g[OUT.wing_V_slip] = V_s
     g[OUT.wing_immersed] = f
-    g[OUT.slip_velocity] = v_s
+    g[OUT.slip_velocity] = w.slip[0, 1]
 
 
 @njit(cache=True, _nrt=False)
@@ -363,20 +458,24 @@ def plant_loads(m, w, y):
 
 @njit(cache=True, _nrt=False)
 def inflow_rates(m, w, y):
-    """Stage 5b: d/dt of the inflow states (uniform: v0; three-state: v0, v1c, v1s), zero in vacuum."""
+    """Stage 5b: d/dt of each rotor's inflow states (uniform: v0; three-state: v0, v1c, v1s), forced by its own
+    thrust, hub moments and hub flow; zero in vacuum."""
     a, g = m.addr, w.diag
     ni = a.n_inflow
-    if m.air.vacuum:
-        for i in range(ni):
-            w.ydot[a.inflow + i] = 0.0
-    elif ni == 3:
-        psi_w = g[OUT.wake_azimuth]
-        three_state_rate(y[a.inflow:a.inflow + 3], g[OUT.thrust], g[OUT.hub_Mc], g[OUT.hub_Ls], g[OUT.V_ax],
-                         g[OUT.V_ip], math.cos(psi_w), math.sin(psi_w), m.air.rho, m.rotor.radius,
-                         m.rotor.apparent_mass, w.ydot[a.inflow:a.inflow + 3])
-    else:
-        w.ydot[a.inflow] = inflow_rate(y[a.inflow], g[OUT.thrust], g[OUT.V_ax], g[OUT.V_ip], m.air.rho,
-                                       m.rotor.radius, m.rotor.apparent_mass)
+    for r in range(len(a.hubs)):
+        i0 = a.inflow + r * ni
+        o = a.rotor_out + N_ROTOR_OUT * r
+        if m.air.vacuum:
+            for i in range(ni):
+                w.ydot[i0 + i] = 0.0
+        elif ni == 3:
+            psi_w = g[o + ROUT.wake_azimuth]
+            three_state_rate(y[i0:i0 + 3], g[o + ROUT.thrust], g[o + ROUT.hub_Mc], g[o + ROUT.hub_Ls],
+                             g[o + ROUT.V_ax], g[o + ROUT.V_ip], math.cos(psi_w), math.sin(psi_w), m.air.rho,
+                             m.rotor.radius, m.rotor.apparent_mass, w.ydot[i0:i0 + 3])
+        else:
+            w.ydot[i0] = inflow_rate(y[i0], g[o + ROUT.thrust], g[o + ROUT.V_ax], g[o + ROUT.V_ip], m.air.rho,
+                                     m.rotor.radius, m.rotor.apparent_mass)
 
 
 @njit(cache=True, _nrt=False)
@@ -387,6 +486,7 @@ def plant_accelerations(m, w, y, u):
     for i in range(nq):
         j = a.drive[i]
         w.gamma[i] = u[j] if j >= 0 else 0.0  # free: ignored; clamped: held at rest
+    differential_collective(m, w, u)
     cyclic_pitch_drive(m, w, y, u)
     mb.driven_solve(w.tree_data, a.driven, w.gamma, w.qddot, w.lam)
     for i in range(nq):
@@ -394,27 +494,58 @@ def plant_accelerations(m, w, y, u):
         w.ydot[a.qdot + i] = w.qddot[i]
     g = w.diag
     g[OUT.tilt_torque] = w.lam[a.tilt]
-    g[OUT.shaft_torque] = w.lam[a.azimuth]
-    g[OUT.rotor_power] = w.lam[a.azimuth] * y[a.qdot + a.azimuth]
+    torque = power = 0.0
+    for r in range(len(a.hubs)):
+        j, o = a.azimuths[r], a.rotor_out + N_ROTOR_OUT * r
+        u_hub = w.tree_data.u[a.hubs[r]]
+        g[o + ROUT.shaft_torque] = w.lam[j]
+        g[o + ROUT.power] = w.lam[j] * y[a.qdot + j]
+        g[o + ROUT.Qx] = -w.lam[j] * u_hub[0]
+        g[o + ROUT.Qy] = -w.lam[j] * u_hub[1]
+        g[o + ROUT.Qz] = -w.lam[j] * u_hub[2]
+        torque += g[o + ROUT.shaft_torque]
+        power += g[o + ROUT.power]
+    g[OUT.shaft_torque] = torque
+    g[OUT.rotor_power] = power
     for k in range(len(a.pitch)):
         g[PITCH_LINK_OUT + k] = w.lam[a.pitch[k]]
 
 
 @njit(cache=True, _nrt=False)
-def mean_pitch(a, y):
-    """(mean pitch, its rate) over the blades (rad, rad/s): the collective theta0 with a cyclic."""
-    nb = len(a.pitch)
+def differential_collective(m, w, u):
+    """Rotor r's blades' pitch accelerations get d_r u_collective_diff on top of the collective (Rotor.differential:
+    +1 on one side, -1 on the other for a rolling moment; 0 for the paper's rotor)."""
+    a = m.addr
+    ud = u[IN.collective_diff]
+    for r in range(len(a.hubs)):
+        dr = m.rotor.differential[r]
+        if dr != 0.0:
+            for k in range(a.rotor_blade[r], a.rotor_blade[r + 1]):
+                w.gamma[a.pitch[k]] += dr * ud
+
+
+@njit(cache=True, _nrt=False)
+def rotor_mean_pitch(a, y, b0, b1):
+    """(mean pitch, its rate) over blades b0 .. b1 - 1 (rad, rad/s)."""
+    nb = b1 - b0
     th = thd = 0.0
-    for k in range(nb):
+    for k in range(b0, b1):
         th += y[a.q + a.pitch[k]] / nb
         thd += y[a.qdot + a.pitch[k]] / nb
     return th, thd
 
 
 @njit(cache=True, _nrt=False)
+def mean_pitch(a, y):
+    """(mean pitch, its rate) over every blade (rad, rad/s): the collective theta0 with a cyclic."""
+    return rotor_mean_pitch(a, y, 0, len(a.pitch))
+
+
+@njit(cache=True, _nrt=False)
 def cyclic_pitch_drive(m, w, y, u):
-    """The swashplate's cyclic on top of the collective: theta_k = mean pitch + theta1c cos psi_k + theta1s sin
-    psi_k, psi_k = psi + 2 pi k / n_b, tracked with the reference's acceleration fed forward,
+    """The swashplate's cyclic on top of the collective, rotor by rotor: theta_k = mean pitch + theta1c cos psi_k
+    + theta1s sin psi_k, psi_k = psi_r + 2 pi k / n_b (the rotor's own azimuth and blades), tracked with the
+    reference's acceleration fed forward,
 
         theta_k'' = u_collective + c_k'' - w_n^2 e_k - 2 w_n e_k',   e_k = theta_k - mean_j theta_j - c_k
 
@@ -424,17 +555,20 @@ def cyclic_pitch_drive(m, w, y, u):
     wn = m.rotor.cyclic_omega
     if wn <= 0.0:
         return
-    nb = len(a.pitch)
-    psi, Om, Om_d = y[a.q + a.azimuth], y[a.qdot + a.azimuth], u[IN.rotor]
-    t1c, t1s = u[IN.cyclic_c], u[IN.cyclic_s]
-    mean, mean_d = mean_pitch(a, y)
-    for k in range(nb):
-        pk = psi + 2.0 * math.pi * k / nb
-        ck, sk = math.cos(pk), math.sin(pk)
-        ref, slope = t1c * ck + t1s * sk, -t1c * sk + t1s * ck  # c_k and dc_k/dpsi
-        e = y[a.q + a.pitch[k]] - mean - ref
-        ed = y[a.qdot + a.pitch[k]] - mean_d - Om * slope
-        w.gamma[a.pitch[k]] += -Om * Om * ref + Om_d * slope - wn * wn * e - 2.0 * wn * ed
+    t1c, t1s, Om_d = u[IN.cyclic_c], u[IN.cyclic_s], u[IN.rotor]
+    for r in range(len(a.hubs)):
+        b0, b1 = a.rotor_blade[r], a.rotor_blade[r + 1]
+        nb = b1 - b0
+        psi, Om = y[a.q + a.azimuths[r]], y[a.qdot + a.azimuths[r]]
+        mean, mean_d = rotor_mean_pitch(a, y, b0, b1)
+        for k in range(nb):
+            pk = psi + 2.0 * math.pi * k / nb
+            ck, sk = math.cos(pk), math.sin(pk)
+            ref, slope = t1c * ck + t1s * sk, -t1c * sk + t1s * ck  # c_k and dc_k/dpsi
+            j = a.pitch[b0 + k]
+            e = y[a.q + j] - mean - ref
+            ed = y[a.qdot + j] - mean_d - Om * slope
+            w.gamma[j] += -Om * Om * ref + Om_d * slope - wn * wn * e - 2.0 * wn * ed
 
 
 @njit(cache=True, _nrt=False)
@@ -446,4 +580,4 @@ def plant_derivatives(m, w, y, u):
 
 __all__ = ["Air", "Rotor", "Wing", "Fuselage", "Structure", "Gear", "kinematics", "rotor_loads", "wing_stage",
            "fuselage_stage", "structure_stage", "plant_loads", "inflow_rates", "plant_accelerations",
-           "mean_pitch", "cyclic_pitch_drive", "plant_derivatives"]
+           "mean_pitch", "rotor_mean_pitch", "cyclic_pitch_drive", "differential_collective", "plant_derivatives"]

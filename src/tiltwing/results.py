@@ -52,6 +52,7 @@ COORD_ATTRS = {
     "time": dict(units="s", long_name="simulated time"),
     "blade": dict(units="1", long_name="blade index (blade k at azimuth psi + 2 pi k / n_blades)"),
     "section": dict(units="m", long_name="radius of the Gauss point"),
+    "rotor": dict(units="1", long_name="rotor index (the aircraft file's [[rotors]] order)"),
 }
 GLOBAL_ATTRS = dict(Conventions="CF-1.10", title="tiltwing simulation results",
                     institution="tiltwing (open-source tilt-wing rotorcraft simulator)",
@@ -173,7 +174,30 @@ def dataset_rows(rec) -> list[tuple]:
         ("azimuth_drift", T, psi - g[:, D["psi_sched"]], "rad", "driving-constraint drift of the azimuth"),
         ("phase", T, g[:, D["phase"]].astype(np.int8), "1", "flight phase (flag_meanings)"),
     ]
-    return rows + _blade_rows(rec, beta, theta, zeta)
+    return rows + _blade_rows(rec, beta, theta, zeta) + _rotor_rows(rec)
+
+
+#: per-rotor results (several rotors only): (name, output of layout.ROTOR_OUTPUTS, units, long name)
+ROTOR_ROWS = (
+    ("rotor_thrust", "thrust", "N", "thrust of each rotor along its shaft"),
+    ("rotor_CT", "CT", "1", "thrust coefficient of each rotor"),
+    ("rotor_shaft_torque", "shaft_torque", "N m", "shaft torque of each rotor (multiplier of its azimuth drive)"),
+    ("rotor_shaft_power", "power", "W", "shaft power of each rotor"),
+    ("rotor_induced_velocity", "v0", "m s-1", "uniform induced velocity v0 of each rotor"),
+    ("rotor_roll_moment", "Mx", "N m", "aerodynamic moment of each rotor about the wing pivot, along X"),
+    ("rotor_pitch_moment", "My", "N m", "aerodynamic moment of each rotor about the wing pivot, along Y"),
+    ("rotor_yaw_moment", "Mz", "N m", "aerodynamic moment of each rotor about the wing pivot, along Z"),
+    ("rotor_drive_torque_z", "Qz", "N m", "reaction torque of each rotor's drive on the wing, along Z"),
+)
+
+
+def _rotor_rows(rec) -> list[tuple]:
+    """The per-rotor rows of dataset_rows (none for a single rotor: the paper's records)."""
+    lay = rec.layout
+    if lay.n_rotors == 1:
+        return []
+    idx = {o: [lay.rotor_output(r, o) for r in range(lay.n_rotors)] for _, o, _, _ in ROTOR_ROWS}
+    return [(name, ("time", "rotor"), rec.diag[:, idx[o]], units, text) for name, o, units, text in ROTOR_ROWS]
 
 
 def _blade_rows(rec, beta, theta, zeta) -> list[tuple]:
@@ -201,6 +225,8 @@ def build_dataset(rec, attrs: dict | None = None) -> xr.Dataset:
     coords = dict(time=xr.Variable("time", rec.t, attrs=COORD_ATTRS["time"], encoding=no_fill),
                   blade=xr.Variable("blade", np.arange(lay.n_blades), attrs=COORD_ATTRS["blade"], encoding=no_fill),
                   section=xr.Variable("section", lay.section_radii, attrs=COORD_ATTRS["section"], encoding=no_fill))
+    if lay.n_rotors > 1:
+        coords["rotor"] = xr.Variable("rotor", np.arange(lay.n_rotors), attrs=COORD_ATTRS["rotor"], encoding=no_fill)
     data_vars = {name: xr.Variable(dims, np.asarray(data), attrs=variable_attrs(name, units, long_name))
                  for name, dims, data, units, long_name in dataset_rows(rec)}
     ds = xr.Dataset({**coords, **data_vars})  # dimension coordinates first, as before
@@ -252,8 +278,9 @@ class ResultsWriter:
             self._nc = h5netcdf.File(self._h5, "w")
             ds = build_dataset(Records.empty(layout))
             nc = self._nc
-            nc.dimensions = {"time": None, "blade": layout.n_blades, "section": layout.n_points}
-            for name in ("time", "blade", "section"):
+            nc.dimensions = {"time": None, "blade": layout.n_blades, "section": layout.n_points,
+                             **({"rotor": layout.n_rotors} if layout.n_rotors > 1 else {})}
+            for name in nc.dimensions:
                 c = ds[name]
                 v = nc.create_variable(name, c.dims, c.dtype, chunks=(chunk_records,) if name == "time" else None)
                 if name != "time":

@@ -6,6 +6,8 @@ import math
 import pickle
 import tomllib
 
+import typing
+
 import pytest
 from pydantic import ValidationError
 
@@ -37,6 +39,10 @@ def test_packaged_file_lists_every_key_with_a_comment(text_fn, top):
     text = text_fn()
     data = tomllib.loads(text)
     for section, info in top.model_fields.items():
+        if typing.get_origin(info.annotation) is tuple:  # an array of tables, none by default: shown commented out
+            assert f"# [[{section}]]" in text, f"[[{section}]] not shown"
+            assert all(f"# {key} = " in text for key in typing.get_args(info.annotation)[0].model_fields)
+            continue
         for key, field in info.annotation.model_fields.items():
             if field.default is None:  # optional, derived when absent: shown commented out
                 assert f"# {key} = " in text, f"{section}.{key} not shown"
@@ -51,7 +57,9 @@ def test_packaged_file_lists_every_key_with_a_comment(text_fn, top):
 def test_every_field_has_description_unit_and_default():
     for top in (Aircraft, Scenario):
         for info in top.model_fields.values():
-            for name, f in info.annotation.model_fields.items():
+            sub = info.annotation
+            sub = typing.get_args(sub)[0] if typing.get_origin(sub) is tuple else sub
+            for name, f in sub.model_fields.items():
                 assert f.description, name
                 assert "unit" in f.json_schema_extra, name
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import re
+import typing
 from pathlib import Path
 
 from tiltwing.config import Aircraft, Scenario, config_reference_markdown
@@ -22,8 +23,11 @@ def test_reference_lists_every_field_with_unit_default_and_meaning():
     md = config_reference_markdown()
     for top in (Aircraft, Scenario):
         for section, info in top.model_fields.items():
-            block = md.split(f"### [{section}]\n", 1)[1].split("\n### ", 1)[0]
-            for name in info.annotation.model_fields:
+            sub, head = info.annotation, f"[{section}]"
+            if typing.get_origin(sub) is tuple:  # an array of tables
+                sub, head = typing.get_args(sub)[0], f"[[{section}]]"
+            block = md.split(f"### {head}\n", 1)[1].split("\n### ", 1)[0]
+            for name in sub.model_fields:
                 row = next(ln for ln in block.splitlines() if ln.startswith(f"| `{name}` |"))
                 cells = [c.strip() for c in re.split(r"(?<!\\)\|", row.strip("|"))]
                 assert len(cells) == 6 and all(cells[i] for i in (1, 2, 4)), row  # unit, default, meaning

@@ -20,6 +20,7 @@ import numpy as np
 from ..aero.airfoil import PACKAGED_AIRFOILS, load_airfoil, packaged_airfoil_path
 from ..aero.tables import TableError
 from ..multibody.tiltwing_tree import HingeMoments, TiltwingMassGeometry, hinge_moments
+from ..multibody.tiltwing_tree import RotorPlace as TreeRotorPlace
 from ._common import (
     DEG,
     EACH_WIND,
@@ -309,6 +310,29 @@ class Rotor(ConfigModel):
         return self
 
 
+class RotorPlace(ConfigModel):
+    """One rotor on the wing ([[rotors]]): its hub's spanwise station, its direction of rotation, its blades.
+    Every rotor has the [rotor] blade design, the [hub] and the [blade] masses."""
+
+    station_m: Float = F(0.0, "spanwise station of the hub on the wing, from mid-span (+Y left)", "m",
+                         check="within +-wing.span_m / 2; disks apart by >= 2 rotor.radius_m")
+    rotation: Literal["ccw", "cw"] = F("ccw", "direction of rotation seen from the shaft's +n (above the disk in "
+                                       "helicopter mode): 'ccw' (the paper's) or 'cw' (the mirror image)")
+    blades: Optional[Int] = F(None, "number of blades (optional; default rotor.blades)", ge=2, le=12)
+    differential: Optional[Float] = F(None, "gain of the differential collective on this rotor's blades "
+                                      "(optional; default the sign of station_m: +1 left, -1 right, 0 centre)",
+                                      ge=-1, le=1)
+
+    @property
+    def spin(self) -> int:
+        """+1 counter-clockwise seen from +n, -1 clockwise."""
+        return 1 if self.rotation == "ccw" else -1
+
+
+#: most rotors one aircraft may carry (the Vahana has eight)
+MAX_ROTORS = 12
+
+
 class Blade(ConfigModel):
     """Blade T (rigid, outboard of the lag hinge) and the two links between the hinges."""
 
@@ -354,9 +378,12 @@ class Aircraft(ConfigModel):
     rotor: Rotor = F(Rotor, "rotor")
     blade: Blade = F(Blade, "blade and links")
     landing_gear: LandingGear = F(LandingGear, "landing gear")
+    rotors: tuple[RotorPlace, ...] = F((), "the rotors along the wing ([[rotors]] tables); none: the paper's "
+                                       "single rotor on the wing's centre line", check=f"at most {MAX_ROTORS}")
 
     @model_validator(mode="after")
     def _check(self) -> Aircraft:
+        self._check_rotors()
         cm = self.blade.cm_radius_m
         if cm is not None and not (self.rotor.lag_hinge_m < cm < self.rotor.radius_m):
             raise fail(("blade.cm_radius_m", cm,
@@ -364,13 +391,58 @@ class Aircraft(ConfigModel):
                         f"{self.rotor.radius_m:g} m (the blade lies outboard of the lag hinge)"))
         return self
 
+    def _check_rotors(self) -> None:
+        rs, half, D = self.rotors, 0.5 * self.wing.span_m, 2.0 * self.rotor.radius_m
+        problems = []
+        if len(rs) > MAX_ROTORS:
+            problems.append(("rotors", len(rs), f"at most {MAX_ROTORS} rotors"))
+        for i, p in enumerate(rs):
+            if abs(p.station_m) > half:
+                problems.append((f"rotors[{i}].station_m", p.station_m,
+                                 f"within +-wing.span_m / 2 = +-{half:g} m (the rotor sits on the wing)"))
+            for j in range(i):
+                gap = abs(p.station_m - rs[j].station_m)
+                if gap < D * (1.0 - 1e-9):
+                    problems.append((f"rotors[{i}].station_m", p.station_m,
+                                     f"at least 2 rotor.radius_m = {D:g} m from rotors[{j}].station_m = "
+                                     f"{rs[j].station_m:g} m (the disks would overlap)"))
+        if problems:
+            raise fail(*problems)
+
+    # ---- rotors ----------------------------------------------------------------------------------------
+    @property
+    def rotor_places(self) -> tuple:
+        """The tree's RotorPlace per rotor (station m, spin, blades); () = the paper's single rotor."""
+        return tuple(TreeRotorPlace(p.station_m, p.spin, p.blades or self.rotor.blades) for p in self.rotors)
+
+    @property
+    def n_rotors(self) -> int:
+        return max(1, len(self.rotors))
+
+    @property
+    def rotor_blade_counts(self) -> tuple[int, ...]:
+        """Blades of each rotor."""
+        return tuple(p.n_blades for p in self.rotor_places) or (self.rotor.blades,)
+
+    @property
+    def rotor_stations_m(self) -> tuple[float, ...]:
+        """Spanwise station of each rotor for its slipstream on the wing (the single rotor: wing.rotor_station_m)."""
+        return tuple(p.station_m for p in self.rotors) or (self.wing.rotor_station_m,)
+
+    @property
+    def rotor_differentials(self) -> tuple[float, ...]:
+        """Gain of the differential collective on each rotor (the single rotor: 0)."""
+        return tuple(p.differential if p.differential is not None else float(np.sign(p.station_m))
+                     for p in self.rotors) or (0.0,)
+
     # ---- masses ----------------------------------------------------------------------------------------
     @property
     def total_mass_kg(self) -> float:
-        """fuselage + wing + hub + blades x (blade + flap link + pitch link), kg."""
+        """fuselage + wing + per rotor: hub + blades x (blade + flap link + pitch link), kg."""
         b = self.blade
         per_blade = b.mass_kg + b.flap_link_mass_kg + b.pitch_link_mass_kg
-        return self.fuselage.mass_kg + self.wing.mass_kg + self.hub.mass_kg + self.rotor.blades * per_blade
+        return (self.fuselage.mass_kg + self.wing.mass_kg + self.n_rotors * self.hub.mass_kg
+                + sum(self.rotor_blade_counts) * per_blade)
 
     @property
     def weight_N(self) -> float:
@@ -420,7 +492,7 @@ class Aircraft(ConfigModel):
             flap_hinge=r.flap_hinge_m, pitch_bearing=r.pitch_bearing_m, lag_hinge=r.lag_hinge_m,
             flap_link_mass=b.flap_link_mass_kg, pitch_link_mass=b.pitch_link_mass_kg,
             link_inertia=b.link_inertia_kg_m2, blade_mass=b.mass_kg, blade_cm_radius=self.blade_cm_radius_m,
-            blade_inertia=tuple(self.blade_inertia_kg_m2),
+            blade_inertia=tuple(self.blade_inertia_kg_m2), rotors=self.rotor_places,
         )
 
     @property
@@ -499,6 +571,7 @@ class Aircraft(ConfigModel):
         return math.sqrt(self.rotor.stop_stiffness_N_m_per_rad / self.flap_inertia_kg_m2)
 
     def thrust_at_N(self, ct_over_sigma: float, omega_rad_s: float) -> float:
-        """Thrust at a blade loading C_T/sigma and rotor speed: (C_T/sigma) sigma rho A (Omega R)^2, N."""
-        return (ct_over_sigma * self.solidity * self.air.density_kg_m3 * self.disk_area_m2
-                * self.tip_speed(omega_rad_s) ** 2)
+        """Thrust of every rotor together at a blade loading C_T/sigma and rotor speed:
+        n_r (C_T/sigma) sigma rho A (Omega R)^2, N."""
+        return self.n_rotors * (ct_over_sigma * self.solidity * self.air.density_kg_m3 * self.disk_area_m2
+                                * self.tip_speed(omega_rad_s) ** 2)

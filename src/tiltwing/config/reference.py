@@ -61,8 +61,9 @@ def _si_properties(cls: type[BaseModel]) -> dict[str, str]:
     return out
 
 
-def _section_table(prefix: str, cls: type[BaseModel]) -> list[str]:
-    lines = [f"### [{prefix}]", "", (inspect.getdoc(cls) or "").splitlines()[0], "",
+def _section_table(prefix: str, cls: type[BaseModel], array: bool = False) -> list[str]:
+    head = f"[[{prefix}]]" if array else f"[{prefix}]"
+    lines = [f"### {head}", "", (inspect.getdoc(cls) or "").splitlines()[0], "",
              "| key | unit | default | limits | meaning | SI property |", "|---|---|---|---|---|---|"]
     si = _si_properties(cls)
     for name, info in cls.model_fields.items():
@@ -80,9 +81,11 @@ def config_reference_markdown() -> str:
     for title, top in (("Aircraft file", Aircraft), ("Scenario file", Scenario)):
         lines += [f"## {title} ({top.__name__})", ""]
         for name, info in top.model_fields.items():
-            sub = info.annotation
+            sub, array = info.annotation, False
+            if typing.get_origin(sub) is tuple:  # an array of tables, [[name]]
+                sub, array = typing.get_args(sub)[0], True
             assert inspect.isclass(sub) and issubclass(sub, BaseModel)
-            lines += _section_table(name, sub)
+            lines += _section_table(name, sub, array)
     return "\n".join(lines).rstrip() + "\n"
 
 

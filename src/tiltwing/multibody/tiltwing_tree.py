@@ -1,7 +1,9 @@
-"""The paper's 16-coordinate tilt-wing tree (AIAA 92-0487 section 2.1, figures 1-3; docs/theory.md section 2.1).
+"""The paper's 16-coordinate tilt-wing tree (AIAA 92-0487 section 2.1, figures 1-3; docs/theory.md section 2.1),
+and its generalisation to several rotors along the wing (docs/multibody.md, "Several rotors").
 
 Bodies and coordinates in the default order ``by_blade`` (body i is moved by coordinate i; ``by_joint`` lists
-every flap link, then every pitch link, then every blade). The model finds them by name (layout.py):
+every flap link, then every pitch link, then every blade, rotor by rotor). The model finds them by name
+(layout.py):
 
     0 carriage     prismatic along inertial X     x (m)       massless intermediate body of the 2 translations
     1 fuselage L   prismatic along Z              z (m)       z = height of the fuselage centre of mass above
@@ -16,6 +18,18 @@ every flap link, then every pitch link, then every blade). The model finds them 
     6+3k blade T    revolute about -n at radius e_l   zeta_k  (lag: back, against the rotation)
 
 Blade frame at zero joint angles: e1 = r (radial out), e2 = t = n x r (toward the leading edge), e3 = n.
+
+Several rotors (``TiltwingMassGeometry.rotors``: spanwise station y_r, spin s_r = +1 counter-clockwise seen
+from +n or -1 clockwise, blade count): rotor r's hub sits at (0, y_r, hub_distance) in the wing frame, and its
+bodies and coordinates carry the rotor's index, ``hub_r``, ``psi_r``, ``flap_link_r_k``, ``beta_r_k`` ...
+(names ``rotor_name``; a single rotor keeps the paper's names). A clockwise rotor is the mirror image of a
+counter-clockwise one through the plane of its shaft and the wing's chord: its hub turns about -n (psi_r > 0
+clockwise seen from +n, blade k at azimuth psi_r + 2 pi k / n_b measured clockwise from aft), and its blade
+frame is e1 = -r (toward the root), e2 = -n x r (still toward the leading edge, the direction of rotation),
+e3 = n, so that flap (about +e2), pitch (about +e1) and lag (about +e3) keep the senses above (tip toward +n,
+leading edge toward +n, back against the rotation) and a blade section sees the same air in its own frame as
+the mirrored section of a counter-clockwise rotor. Mirror images cannot be built by rotations alone; this
+frame is the proper rotation that makes the two rotors' dynamics exact mirrors (tests/multibody).
 """
 
 from __future__ import annotations
@@ -97,6 +111,23 @@ class TiltwingMassGeometry:
     blade_mass: float = 40.0
     blade_cm_radius: float = 2.675  # from the shaft (m)
     blade_inertia: tuple = (0.53, 73.6, 73.6)  # principal about the CM along (e1, e2, e3) (kg m^2)
+    rotors: tuple = ()  # RotorPlace per rotor; () = the paper's single rotor (station 0, +1, n_blades)
+
+    def places(self) -> tuple:
+        """The rotors' places: ``rotors``, or the paper's single counter-clockwise rotor on the wing's centre."""
+        return tuple(self.rotors) or (RotorPlace(0.0, 1, self.n_blades),)
+
+
+RotorPlace = namedtuple("RotorPlace", ["station", "spin", "n_blades"])
+"""Where a rotor sits and how it turns: spanwise station y_r of its hub in the wing frame (m, +Y left), spin
+s_r (+1 counter-clockwise seen from +n, -1 clockwise), number of blades."""
+
+
+def rotor_name(base: str, r: int, n_rotors: int, k: int | None = None) -> str:
+    """The name of rotor r's body or coordinate ``base`` (blade k's if k is given): the paper's names for a
+    single rotor (hub, psi, beta_k), the rotor's index after the base for several (hub_1, psi_1, beta_1_k)."""
+    name = base if n_rotors == 1 else f"{base}_{r}"
+    return name if k is None else f"{name}_{k}"
 
 
 def rot_z(a: float) -> np.ndarray:
@@ -121,31 +152,45 @@ def tiltwing_tree(g: TiltwingMassGeometry, order: str = "by_blade") -> Tree:
     wing = t.add(Body("wing", fus, "revolute", (0.0, 1.0, 0.0), origin=(0.0, 0.0, g.pivot_height),
                       mass=g.wing_mass, com=tuple(g.wing_cm), inertia=np.asarray(g.wing_inertia, float),
                       coordinate="delta"))
-    hub = t.add(Body("hub", wing, "revolute", (0.0, 0.0, 1.0), origin=(0.0, 0.0, g.hub_distance), mass=g.hub_mass,
+    places = g.places()
+    for r, place in enumerate(places):
+        _add_rotor(t, g, wing, r, len(places), place, order)
+    return t
+
+
+def _add_rotor(t: Tree, g: TiltwingMassGeometry, wing: int, r: int, n_rotors: int, place, order: str) -> None:
+    """Rotor r's hub and blades on the wing (module docstring); s = -1 builds the clockwise mirror image."""
+    s, nb = (1.0 if place.spin > 0 else -1.0), place.n_blades
+
+    def name(base, k=None):
+        return rotor_name(base, r, n_rotors, k)
+
+    hub = t.add(Body(name("hub"), wing, "revolute", (0.0, 0.0, s), origin=(0.0, place.station, g.hub_distance),
+                     mass=g.hub_mass,
                      inertia=np.diag([g.hub_transverse_inertia, g.hub_transverse_inertia, g.hub_polar_inertia]),
-                     coordinate="psi"))
+                     coordinate=name("psi")))
     li = g.link_inertia * np.eye(3)
-    nb = g.n_blades
 
     def flap_link(k):
-        # joint frame of the flap hinge: e1 radial = Rz(pi + 2 pi k / n) X, so blade 0 points along -X
-        R0 = rot_z(math.pi + 2.0 * math.pi * k / nb)
-        return t.add(Body(f"flap_link_{k}", hub, "revolute", (0.0, -1.0, 0.0),
-                          origin=tuple(R0 @ np.array([g.flap_hinge, 0.0, 0.0])), rotation=R0,
-                          mass=g.flap_link_mass, com=(0.5 * (g.pitch_bearing - g.flap_hinge), 0.0, 0.0),
-                          inertia=li, coordinate=f"beta_{k}"))
+        # joint frame of the flap hinge: e1 radial = Rz(pi + 2 pi k / n) X, so blade 0 points along -X; the
+        # clockwise rotor's e1 = -r: Rz(-2 pi k / n) X with the blade at -e1 (hub turning about -n)
+        R0 = rot_z(math.pi + 2.0 * math.pi * k / nb) if s > 0 else rot_z(-2.0 * math.pi * k / nb)
+        return t.add(Body(name("flap_link", k), hub, "revolute", (0.0, -s, 0.0),
+                          origin=tuple(R0 @ np.array([s * g.flap_hinge, 0.0, 0.0])), rotation=R0,
+                          mass=g.flap_link_mass, com=(s * 0.5 * (g.pitch_bearing - g.flap_hinge), 0.0, 0.0),
+                          inertia=li, coordinate=name("beta", k)))
 
     def pitch_link(k, flap):
-        return t.add(Body(f"pitch_link_{k}", flap, "revolute", (1.0, 0.0, 0.0),
-                          origin=(g.pitch_bearing - g.flap_hinge, 0.0, 0.0), mass=g.pitch_link_mass,
-                          com=(0.5 * (g.lag_hinge - g.pitch_bearing), 0.0, 0.0), inertia=li,
-                          coordinate=f"theta_{k}"))
+        return t.add(Body(name("pitch_link", k), flap, "revolute", (1.0, 0.0, 0.0),
+                          origin=(s * (g.pitch_bearing - g.flap_hinge), 0.0, 0.0), mass=g.pitch_link_mass,
+                          com=(s * 0.5 * (g.lag_hinge - g.pitch_bearing), 0.0, 0.0), inertia=li,
+                          coordinate=name("theta", k)))
 
     def blade(k, pitch):
-        return t.add(Body(f"blade_{k}", pitch, "revolute", (0.0, 0.0, -1.0),
-                          origin=(g.lag_hinge - g.pitch_bearing, 0.0, 0.0), mass=g.blade_mass,
-                          com=(g.blade_cm_radius - g.lag_hinge, 0.0, 0.0), inertia=np.diag(g.blade_inertia),
-                          coordinate=f"zeta_{k}"))
+        return t.add(Body(name("blade", k), pitch, "revolute", (0.0, 0.0, -s),
+                          origin=(s * (g.lag_hinge - g.pitch_bearing), 0.0, 0.0), mass=g.blade_mass,
+                          com=(s * (g.blade_cm_radius - g.lag_hinge), 0.0, 0.0), inertia=np.diag(g.blade_inertia),
+                          coordinate=name("zeta", k)))
 
     if order == "by_blade":
         for k in range(nb):
@@ -155,7 +200,6 @@ def tiltwing_tree(g: TiltwingMassGeometry, order: str = "by_blade") -> Tree:
         pitches = [pitch_link(k, flaps[k]) for k in range(nb)]
         for k in range(nb):
             blade(k, pitches[k])
-    return t
 
 
 HingeMoments = namedtuple("HingeMoments", ["S_beta", "I_beta", "S_zeta", "I_zeta"])
@@ -171,9 +215,11 @@ def hinge_moments(g: TiltwingMassGeometry) -> HingeMoments:
     for the lag hinge. These are the numbers of the Lock number and the flap and lag frequencies, so they
     describe the very bodies the simulation flies.
     """
+    from dataclasses import replace
+
     from .system import MultibodySystem
 
-    tree = tiltwing_tree(g)
+    tree = tiltwing_tree(replace(g, rotors=()))  # every rotor's blades are alike: the paper's rotor
     names = tree.coordinate_names
     sys_ = MultibodySystem(tree.compile(), gravity=(0.0, 0.0, 0.0))
     q = np.zeros(len(names))
