@@ -174,3 +174,21 @@ def test_bad_rotor_placement_names_the_field_and_the_limit(rotors, field, limit)
         aircraft_from_dict({"wing": WIDE_WING, "rotors": rotors})
     text = str(e.value)
     assert field in text and limit in text, text
+
+
+def test_differential_collective_drives_the_two_sides_apart():
+    """u = (collective c, ..., collective_diff d): rotor r's blade pitches accelerate at c + d_r d, with d_r the
+    sign of the station (+1 left, -1 right) by default; the rest of the drives as without it."""
+    from tiltwing.layout import IN, INPUTS
+
+    sim = Simulation(aircraft((STATION, "ccw"), (-STATION, "cw")), scenario_from_dict({}))
+    lay = sim.layout
+    y = sim.y.copy()
+    y[lay.qdot_index("psi_0")] = y[lay.qdot_index("psi_1")] = OMEGA
+    u = np.zeros(len(INPUTS))
+    u[IN.collective], u[IN.collective_diff], u[IN.rotor] = 2.0, 0.5, 0.3
+    plant_derivatives(sim.model, sim.work, y, u)
+    qdd = sim.work.qddot
+    np.testing.assert_array_equal(qdd[[lay.coordinate(f"theta_0_{k}") for k in range(4)]], 2.5)
+    np.testing.assert_array_equal(qdd[[lay.coordinate(f"theta_1_{k}") for k in range(4)]], 1.5)
+    np.testing.assert_array_equal(qdd[[lay.coordinate("psi_0"), lay.coordinate("psi_1")]], 0.3)
