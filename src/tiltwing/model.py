@@ -216,9 +216,28 @@ def layout_doc() -> str:
     return layout_markdown(build_layout(load_aircraft(), load_scenario()), COORDINATE_DOC)
 
 
+ROTORS_LAYOUT_DOC_BEGIN = "<!-- generated: rotors layout begin -->"
+ROTORS_LAYOUT_DOC_END = "<!-- generated: rotors layout end -->"
+
+
+def rotors_layout_doc() -> str:
+    """docs/model.md's layout tables of a several-rotor aircraft: the packaged XC-142A class, four rotors."""
+    from importlib.resources import files
+
+    from .config import load_aircraft, load_scenario
+    from .layout import layout_markdown
+    from .multibody.tiltwing_tree import COORDINATE_DOC
+
+    data = files("tiltwing") / "data"
+    ac, sc = load_aircraft(data / "xc142a_aircraft.toml"), load_scenario(data / "xc142a_flight.toml")
+    return layout_markdown(build_layout(ac, sc), COORDINATE_DOC)
+
+
 def write_layout_doc(path) -> None:
-    """Replace the generated block of ``path`` (between the LAYOUT_DOC markers) with ``layout_doc()``."""
+    """Replace the generated blocks of ``path`` (between the LAYOUT_DOC and ROTORS_LAYOUT_DOC markers) with
+    ``layout_doc()`` and ``rotors_layout_doc()``."""
     replace_generated(path, LAYOUT_DOC_BEGIN, LAYOUT_DOC_END, layout_doc())
+    replace_generated(path, ROTORS_LAYOUT_DOC_BEGIN, ROTORS_LAYOUT_DOC_END, rotors_layout_doc())
 
 
 def replace_generated(path, begin: str, end: str, block: str) -> None:

@@ -47,25 +47,28 @@ def test_several_rotor_tree_matches_pinocchio(name):
         assert np.abs(-ours.generalized_forces(q, qd) - nle).max() <= 3e-12 * np.abs(nle).max()
 
 
-def test_free_two_rotor_tree_conserves_energy_over_5_s():
-    """No aerodynamics, damping or driving: the 29-coordinate counter-rotating pair, spinning and flapping,
-    keeps T + V (DOP853, rtol 1e-10; the single-rotor tree measures 3.8e-12 of T over 10 s); tolerance 2e-11."""
-    tree = tiltwing_tree(TREES["pair"])
+def energy_drift(g, seed, head):
+    """|T + V - E0| / T0 of the free tree of ``g`` after 5 s (DOP853, rtol 1e-10): no loads, every rotor
+    spinning at 40 rad/s, the first coordinates at ``head``, small random joint angles and rates elsewhere."""
+    tree = tiltwing_tree(g)
     sys_ = MultibodySystem(tree.compile())
     names = tree.coordinate_names
     n = len(names)
-    rng = np.random.default_rng(5)
+    rng = np.random.default_rng(seed)
     q0 = rng.uniform(-0.05, 0.05, n)
-    q0[:3] = (0.0, 0.0, 0.3)
+    q0[:len(head)] = head
     qd0 = rng.uniform(-0.2, 0.2, n)
-    for i, c in enumerate(names):
-        if c.startswith("psi"):
-            qd0[i] = 40.0
+    qd0[[i for i, c in enumerate(names) if c.startswith("psi")]] = 40.0
     E0 = sum(sys_.energy(q0, qd0))
     sol = integrate(sys_, q0, qd0, 5.0, rtol=1e-10, atol=1e-10)
     T1, V1 = sys_.energy(sol.y[:n, -1], sol.y[n:, -1])
-    T0, _ = sys_.energy(q0, qd0)
-    assert abs(T1 + V1 - E0) / T0 < 2e-11
+    return abs(T1 + V1 - E0) / sys_.energy(q0, qd0)[0]
+
+
+def test_free_two_rotor_tree_conserves_energy_over_5_s():
+    """No aerodynamics, damping or driving: the 29-coordinate counter-rotating pair, spinning and flapping,
+    keeps T + V (DOP853, rtol 1e-10; the single-rotor tree measures 3.8e-12 of T over 10 s); tolerance 2e-11."""
+    assert energy_drift(TREES["pair"], 5, (0.0, 0.0, 0.3)) < 2e-11
 
 
 def test_clockwise_rotor_is_the_mirror_image():
@@ -106,3 +109,45 @@ def test_single_rotor_tree_is_the_papers():
     for x, y in zip(a, b):
         assert np.array_equal(x, y)
     assert tiltwing_tree(TiltwingMassGeometry()).coordinate_names[3:5] == ["psi", "beta_0"]
+
+
+def test_fuselage_pitch_tree_matches_pinocchio_and_locked_is_the_papers():
+    """The pitching fuselage (heave body + revolute attitude) with two rotors: Mhat and -Lhat against Pinocchio;
+    with the attitude locked at 0 the other rows and columns of Mhat are the translating fuselage's tree's,
+    and its own diagonal is the pitch inertia of the whole aircraft about the fuselage CM (Pinocchio's CRBA)."""
+    pin = pytest.importorskip("pinocchio")
+    from dataclasses import replace
+
+    from pinocchio_oracle import to_pinocchio
+
+    g = replace(TREES["pair"], fuselage_pitch=True)
+    tree = tiltwing_tree(g)
+    names = tree.coordinate_names
+    assert names[:4] == ["x", "z", "attitude", "delta"]
+    compiled = tree.compile()
+    ours, model = MultibodySystem(compiled), to_pinocchio(compiled)
+    data = model.createData()
+    psi = [i for i, c in enumerate(names) if c.startswith("psi")]
+    rng = np.random.default_rng(21)
+    for _ in range(10):
+        q, qd = random_state(len(names), rng, psi)
+        M = pin.crba(model, data, q)
+        M = np.triu(M) + np.triu(M, 1).T
+        nle = pin.nonLinearEffects(model, data, q, qd)
+        assert np.abs(ours.mass_matrix(q) - M).max() <= 3e-12 * np.abs(M).max()
+        assert np.abs(-ours.generalized_forces(q, qd) - nle).max() <= 3e-12 * np.abs(nle).max()
+    paper = MultibodySystem(build_tiltwing_tree(TREES["pair"]))
+    q, _ = random_state(len(names), rng, psi)
+    q[2] = 0.0
+    keep = [i for i in range(len(names)) if i != 2]
+    M = ours.mass_matrix(q)
+    M0 = paper.mass_matrix(q[keep])
+    assert np.abs(M[np.ix_(keep, keep)] - M0).max() <= 1e-12 * np.abs(M0).max()
+    assert M[2, 2] > g.fuselage_inertia[1][1]  # the wing and rotors add to the fuselage's own pitch inertia
+
+
+def test_free_pitching_tree_conserves_energy_over_5_s():
+    """The pitching fuselage with the counter-rotating pair, no loads: T + V kept (tolerance as above)."""
+    from dataclasses import replace
+
+    assert energy_drift(replace(TREES["pair"], fuselage_pitch=True), 8, (0.0, 0.0, 0.1, 0.3)) < 2e-11

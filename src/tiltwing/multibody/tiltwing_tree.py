@@ -19,6 +19,11 @@ every flap link, then every pitch link, then every blade, rotor by rotor). The m
 
 Blade frame at zero joint angles: e1 = r (radial out), e2 = t = n x r (toward the leading edge), e3 = n.
 
+Fuselage pitch (``TiltwingMassGeometry.fuselage_pitch``): the carriage is followed by a massless ``heave`` body
+(prismatic along Z, coordinate z) and the fuselage turns about -Y through its CM (coordinate ``attitude``, nose
+up), carrying the wing; attitude = 0 moves every body as the paper's tree does. Not yet used by the model
+(model.py builds the paper's translating fuselage).
+
 Several rotors (``TiltwingMassGeometry.rotors``: spanwise station y_r, spin s_r = +1 counter-clockwise seen
 from +n or -1 clockwise, blade count): rotor r's hub sits at (0, y_r, hub_distance) in the wing frame, and its
 bodies and coordinates carry the rotor's index, ``hub_r``, ``psi_r``, ``flap_link_r_k``, ``beta_r_k`` ...
@@ -45,6 +50,7 @@ from .tree import Body, Tree, TreeModel
 COORDINATE_DOC = {
     "x": ("forward position of the fuselage (carriage, prismatic along X)", "m"),
     "z": ("height of the fuselage centre of mass above its height with the gear just touching", "m"),
+    "attitude": ("fuselage pitch attitude about its CM, nose up (fuselage_pitch trees only)", "rad"),
     "delta": ("wing tilt about +Y, 0 = helicopter mode (driven)", "rad"),
     "psi": ("rotor azimuth of blade 0, counter-clockwise seen from +n (driven)", "rad"),
     "beta": ("flap of blade k about -t, tip toward +n", "rad"),
@@ -112,6 +118,7 @@ class TiltwingMassGeometry:
     blade_cm_radius: float = 2.675  # from the shaft (m)
     blade_inertia: tuple = (0.53, 73.6, 73.6)  # principal about the CM along (e1, e2, e3) (kg m^2)
     rotors: tuple = ()  # RotorPlace per rotor; () = the paper's single rotor (station 0, +1, n_blades)
+    fuselage_pitch: bool = False  # the fuselage pitches about its CM (coordinate attitude); False = the paper's
 
     def places(self) -> tuple:
         """The rotors' places: ``rotors``, or the paper's single counter-clockwise rotor on the wing's centre."""
@@ -147,8 +154,13 @@ def tiltwing_tree(g: TiltwingMassGeometry, order: str = "by_blade") -> Tree:
         raise ValueError(f"order must be one of {ORDERS}, got {order!r}")
     t = Tree()
     t.add(Body("carriage", -1, "prismatic", (1.0, 0.0, 0.0), coordinate="x"))
-    fus = t.add(Body("fuselage", 0, "prismatic", (0.0, 0.0, 1.0), mass=g.fuselage_mass,
-                     inertia=np.asarray(g.fuselage_inertia, float), coordinate="z"))
+    if g.fuselage_pitch:  # a massless heave body, then the fuselage turning nose-up about its CM (about -Y)
+        heave = t.add(Body("heave", 0, "prismatic", (0.0, 0.0, 1.0), coordinate="z"))
+        fus = t.add(Body("fuselage", heave, "revolute", (0.0, -1.0, 0.0), mass=g.fuselage_mass,
+                         inertia=np.asarray(g.fuselage_inertia, float), coordinate="attitude"))
+    else:
+        fus = t.add(Body("fuselage", 0, "prismatic", (0.0, 0.0, 1.0), mass=g.fuselage_mass,
+                         inertia=np.asarray(g.fuselage_inertia, float), coordinate="z"))
     wing = t.add(Body("wing", fus, "revolute", (0.0, 1.0, 0.0), origin=(0.0, 0.0, g.pivot_height),
                       mass=g.wing_mass, com=tuple(g.wing_cm), inertia=np.asarray(g.wing_inertia, float),
                       coordinate="delta"))
