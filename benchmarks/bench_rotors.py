@@ -50,7 +50,8 @@ def step_cost_us(n, steps=2000, repeats=5):
 
 def markdown(rows):
     base = rows[0][1]
-    lines = ["| rotors | states n_y | us per RK4 step | ratio to 1 rotor | us per added rotor |", "|---|---|---|---|---|"]
+    lines = ["| rotors | states n_y | us per RK4 step | ratio to 1 rotor | us per added rotor |",
+             "|---|---|---|---|---|"]
     for n, us, ny in rows:
         per = "" if n == 1 else f"{(us - base) / (n - 1):.1f}"
         lines.append(f"| {n} | {ny} | {us:.1f} | {us / base:.2f} | {per} |")

@@ -225,13 +225,7 @@ class Monitor:
                        lim.drift_rad)]
             cyclic = self.model.rotor.cyclic_omega > 0.0
             tol = max(lim.drift_rad, CYCLIC_TRACKING_RAD) if cyclic else lim.drift_rad
-            rb = ad.rotor_blade  # each rotor's blades against its own first blade, on its own azimuth
-            for r in range(lay.n_rotors):
-                b0, b1 = int(rb[r]), int(rb[r + 1])
-                spread = pitch_spread(theta[:, b0:b1], q[:, ad.azimuths[r]], sim.work.u, cyclic)
-                for k in range(b0 + 1, b1):
-                    drifts.append((f"pitch_drift[blade {k}]", np.abs(spread[:, k - b0] - spread[:, 0]),
-                                   f"pitch of blade {k}", tol))
+            drifts += pitch_drifts(ad, theta, q, sim.work.u, cyclic, tol)
             for name, a, what, tol in drifts:
                 i = first(a > tol)
                 if i is not None:
@@ -369,6 +363,18 @@ def preflight(aircraft, scenario, scenario_source: str = "<scenario>") -> None:
 #: rad: how far a blade may stray from the swashplate's cyclic reference (the tracking law of
 #: plant.cyclic_pitch_drive integrates it with the RK4 step: measured 1e-8 rad at 3 deg of cyclic, 1 ms step)
 CYCLIC_TRACKING_RAD = 1e-6
+
+
+def pitch_drifts(ad, theta: np.ndarray, q: np.ndarray, u: np.ndarray, cyclic: bool, tol: float) -> list[tuple]:
+    """(name, drift (n,), what, tol) of every blade against its own rotor's first blade, on its rotor's azimuth."""
+    out, rb = [], ad.rotor_blade
+    for r in range(len(ad.azimuths)):
+        b0, b1 = int(rb[r]), int(rb[r + 1])
+        spread = pitch_spread(theta[:, b0:b1], q[:, ad.azimuths[r]], u, cyclic)
+        for k in range(b0 + 1, b1):
+            drift = np.abs(spread[:, k - b0] - spread[:, 0])
+            out.append((f"pitch_drift[blade {k}]", drift, f"pitch of blade {k}", tol))
+    return out
 
 
 def pitch_spread(theta: np.ndarray, psi: np.ndarray, u: np.ndarray, cyclic: bool) -> np.ndarray:

@@ -51,8 +51,8 @@ BLOCK_DOC = {
     "aero": ("Beddoes-Leishman section states, blade-major: blade k, point j, state s at aero + 8 (n_p k + j) + s; "
              "s = xi1, xi2 (dimensionless angles), x3 (rad s), eta4 (rad), then the separated flow: C_N', 1 - f'', "
              "C_N^v (dimensionless), tau_v (semichords; 0 unless dynamic stall is on)", "see aerodynamics.md"),
-    "inflow": ("uniform induced velocity v0, positive along -n (the hover downwash); with the three-state "
-               "model then v1c, v1s (shaft axes: v = v0 + (r/R)(v1c cos psi + v1s sin psi))", "m/s"),
+    "inflow": ("per rotor, rotor by rotor: uniform induced velocity v0, positive along -n (the hover downwash); "
+               "with the three-state model then v1c, v1s (shaft axes: v = v0 + (r/R)(v1c cos psi + v1s sin psi))", "m/s"),
     "control": ("speed command U_c, then its rate U_c_dot", "m/s, m/s^2"),
 }
 
@@ -90,13 +90,13 @@ PITCH_LINK_OUT = N_OUT
 ROTOR_OUTPUTS = ("thrust", "CT", "shaft_torque", "power", "v0", "V_ax", "V_ip", "hub_Mc", "hub_Ls", "wake_azimuth",
                  "Fx", "Fy", "Fz", "Mx", "My", "Mz", "Qx", "Qy", "Qz")
 """Per rotor: thrust along its shaft (N), C_T, shaft torque (its azimuth drive's multiplier, N m), shaft power (W),
-v0, V_ax, V_ip (m/s), hub moments M_c, L_s (N m), the azimuth of its wake (rad); its aerodynamic force F (N) and moment M about the wing pivot
-(N m), world; and the reaction torque of its drive on the wing, Q = -lambda_psi u_psi (N m, world)."""
+v0, V_ax, V_ip (m/s), hub moments M_c, L_s (N m), the azimuth of its wake (rad); its aerodynamic force F (N)
+and moment M about the wing pivot (N m), world; and the reaction torque of its drive on the wing, Q = -lambda_psi u_psi (N m, world)."""
 RotorOutputs = namedtuple("RotorOutputs", ROTOR_OUTPUTS)
 ROUT = RotorOutputs(*range(len(ROTOR_OUTPUTS)))
 N_ROTOR_OUT = len(ROTOR_OUTPUTS)
 
-#: declared state counts of the modules (aero: per section point; inflow: per rotor (times the rotors); control: the flight
+#: declared state counts of the modules (aero: per section point; inflow: per rotor; control: the flight
 #: controller's speed-command filter)
 AERO_STATES_PER_POINT = N_SECTION_STATES
 INFLOW_STATES = (1, 3)  # the uniform model, the three-state model

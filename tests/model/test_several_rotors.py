@@ -110,7 +110,8 @@ def copy_rotor_state(single, multi, y1):
 
 @pytest.mark.parametrize("spins", [("ccw", "ccw", "ccw", "ccw"), ("ccw", "cw", "ccw", "cw")])
 def test_each_rotor_of_an_n_rotor_model_carries_the_single_rotor_loads(spins):
-    """Rotors at -16.5, -5.5, 5.5, 16.5 m on a 44 m wing in the single rotor's state (free aircraft climbing at 3 m/s, forward 20 m/s,
+    """Rotors at -16.5, -5.5, 5.5, 16.5 m on a 44 m wing in the single rotor's state (free aircraft climbing
+    at 3 m/s, forward 20 m/s,
     tilting at 0.1 rad/s with the wing at 30 deg, rotor at 40 rad/s, inflow 8 m/s): each rotor's blade loads,
     thrust, hub moments and inflow rate equal the single rotor's (the wing only turns about Y, so a hub at y_r
     moves as the hub on the centre line; a clockwise rotor's loads are the mirror image)."""
@@ -159,7 +160,8 @@ def test_rotor_outputs_are_named():
     lay = Simulation(aircraft((STATION, "ccw"), (-STATION, "cw")), scenario_from_dict({})).layout
     names = lay.output_names()
     assert names[lay.rotor_output(1, "thrust")] == "rotor1_thrust"
-    assert len(names) == lay.n_diag and set(ROTOR_OUTPUTS) <= {n.split("_", 1)[1] for n in names if n.startswith("rotor1")}
+    assert len(names) == lay.n_diag
+    assert set(ROTOR_OUTPUTS) <= {n.split("_", 1)[1] for n in names if n.startswith("rotor1")}
     assert "psi_1" in lay.coordinates and "beta_1_3" in lay.coordinates and "hub_1" in lay.bodies
 
 
@@ -192,3 +194,14 @@ def test_differential_collective_drives_the_two_sides_apart():
     np.testing.assert_array_equal(qdd[[lay.coordinate(f"theta_0_{k}") for k in range(4)]], 2.5)
     np.testing.assert_array_equal(qdd[[lay.coordinate(f"theta_1_{k}") for k in range(4)]], 1.5)
     np.testing.assert_array_equal(qdd[[lay.coordinate("psi_0"), lay.coordinate("psi_1")]], 0.3)
+
+
+def test_docs_four_rotor_layout_is_current():
+    from pathlib import Path
+
+    from tiltwing.model import ROTORS_LAYOUT_DOC_BEGIN, ROTORS_LAYOUT_DOC_END, rotors_layout_doc
+
+    text = (Path(__file__).resolve().parents[2] / "docs" / "model.md").read_text(encoding="utf-8")
+    block = text.split(ROTORS_LAYOUT_DOC_BEGIN, 1)[1].split(ROTORS_LAYOUT_DOC_END, 1)[0]
+    assert block.strip() == rotors_layout_doc().strip(), "regenerate with: python -m tiltwing.model docs/model.md"
+    assert "`psi_3`" in block and "`zeta_3_3`" in block and "| `inflow` | `1134:1138` | 4 |" in block

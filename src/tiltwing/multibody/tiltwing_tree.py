@@ -52,10 +52,11 @@ COORDINATE_DOC = {
     "z": ("height of the fuselage centre of mass above its height with the gear just touching", "m"),
     "attitude": ("fuselage pitch attitude about its CM, nose up (fuselage_pitch trees only)", "rad"),
     "delta": ("wing tilt about +Y, 0 = helicopter mode (driven)", "rad"),
-    "psi": ("rotor azimuth of blade 0, counter-clockwise seen from +n (driven)", "rad"),
-    "beta": ("flap of blade k about -t, tip toward +n", "rad"),
-    "theta": ("pitch of blade k about +r, leading edge up (driven)", "rad"),
-    "zeta": ("lag of blade k about -n, back against the rotation", "rad"),
+    "psi": ("rotor azimuth of blade 0, in the rotor's sense (counter-clockwise seen from +n unless clockwise) "
+            "(driven)", "rad"),
+    "beta": ("flap of blade k, tip toward +n", "rad"),
+    "theta": ("pitch of blade k, leading edge up (driven)", "rad"),
+    "zeta": ("lag of blade k, back against the rotation", "rad"),
 }
 """Meaning and unit of each coordinate (blade joints by their prefix): the layout's documentation."""
 
