@@ -4,7 +4,8 @@
 
 Each case is the packaged aircraft with n rotors (4 blades, 8 Gauss points each, alternating rotation) spaced
 10.5 m apart on a wing long enough to carry them, on the whirl tower in hover (rotors held at 40 rad/s,
-collective 8 deg): 0.5 s to settle, then 2000 steps of the compiled loop timed, median of 5 batches. The
+collective 8 deg): 0.5 s to settle, then 9 batches of 1000 steps of the compiled loop, the rotor counts in
+turn in each batch (round-robin, so that a shared machine's load falls on all alike), median per count. The
 1-rotor case is the paper's tree on the same wing; the ratios are to it, measured in the same run. With
 --write, the table replaces the generated block of the section "Cost per rotor" of docs/performance.md.
 """
@@ -32,20 +33,29 @@ def aircraft(n):
                                "rotors": rotors})
 
 
-def step_cost_us(n, steps=2000, repeats=5):
+def settled(n):
+    """The whirl-tower simulation of n rotors, 0.5 s into the hover."""
     sc = scenario_from_dict({
-        "solver": {"end_time_s": 10.0},
+        "solver": {"end_time_s": 30.0},
         "spin_up": {"rotor_speed_rad_s": 40.0},
         "rig": {"mode": "whirl_tower", "rotor_speed": "held", "collective": "fixed", "fixed_collective_deg": 8.0},
     })
     sim = Simulation(aircraft(n), sc)
     sim.run_chunk(int(round(0.5 / sim.h)))
-    ts = []
+    return sim
+
+
+def step_costs_us(steps=1000, repeats=9):
+    """Median us per step of each rotor count, the counts timed in turn in every batch (round-robin), so that
+    the load of a shared machine falls on all of them alike."""
+    sims = {n: settled(n) for n in ROTORS}
+    ts = {n: [] for n in ROTORS}
     for _ in range(repeats):
-        t0 = time.perf_counter()
-        sim.run_chunk(steps)
-        ts.append((time.perf_counter() - t0) / steps)
-    return float(np.median(ts)) * 1e6, sim.layout.n_y
+        for n, sim in sims.items():
+            t0 = time.perf_counter()
+            sim.run_chunk(steps)
+            ts[n].append((time.perf_counter() - t0) / steps)
+    return {n: (float(np.median(v)) * 1e6, sims[n].layout.n_y) for n, v in ts.items()}
 
 
 def markdown(rows):
@@ -64,10 +74,8 @@ if __name__ == "__main__":
     args = ap.parse_args()
     for n in ROTORS:  # compile and warm every size first
         Simulation(aircraft(n), scenario_from_dict({})).run_chunk(10)
-    rows = []
-    for n in ROTORS:
-        us, ny = step_cost_us(n)
-        rows.append((n, us, ny))
+    costs = step_costs_us()
+    rows = [(n, *costs[n]) for n in ROTORS]
     table = markdown(rows)
     print(table)
     if args.write:
