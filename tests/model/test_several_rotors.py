@@ -205,3 +205,30 @@ def test_docs_four_rotor_layout_is_current():
     block = text.split(ROTORS_LAYOUT_DOC_BEGIN, 1)[1].split(ROTORS_LAYOUT_DOC_END, 1)[0]
     assert block.strip() == rotors_layout_doc().strip(), "regenerate with: python -m tiltwing.model docs/model.md"
     assert "`psi_3`" in block and "`zeta_3_3`" in block and "| `inflow` | `1134:1138` | 4 |" in block
+
+
+def test_counter_rotating_pair_in_edgewise_flow_with_three_state_inflow():
+    """The pair on the whirl tower in a 10 m/s wind along X (edgewise flow, wake skewed) with the three-state
+    inflow: each rotor's own v0, v1c, v1s; the clockwise rotor's lateral gradient v1s and hub moment L_s are the
+    mirror image (sign changed), its v0, v1c and thrust equal, and the roll and yaw moments still cancel
+    (measured 1.5e-15 and 2.9e-15 of T y_r; tolerance 1e-13)."""
+    ac = aircraft_from_dict({"wing": WIDE_WING, "rotor": {"inflow": "three_state"},
+                             "rotors": [{"station_m": STATION, "rotation": "ccw"},
+                                        {"station_m": -STATION, "rotation": "cw"}]})
+    sc = scenario_from_dict({
+        "solver": {"end_time_s": 2.0, "output_step_s": 0.002},
+        "spin_up": {"rotor_speed_rad_s": OMEGA},
+        "rig": {"mode": "whirl_tower", "rotor_speed": "held", "collective": "fixed", "fixed_collective_deg": 8.0,
+                "wind_m_s": [10.0, 0.0, 0.0]},
+    })
+    rec = run_records(ac, sc)
+    m = last_revolutions(rec.t, 4)
+    i = rec.layout.blocks["inflow"].start
+    v = rec.y[m][:, i:i + 6]
+    np.testing.assert_allclose(v[:, 3:], v[:, :3] * np.array([1.0, 1.0, -1.0]), rtol=1e-12, atol=1e-12)
+    assert np.abs(v[:, 2]).min() > 0.1  # a real lateral gradient (m/s), not zero
+    np.testing.assert_allclose(rotor_out(rec, 1, "hub_Ls"), -rotor_out(rec, 0, "hub_Ls"), rtol=1e-10, atol=1e-8)
+    scale = np.abs(rotor_out(rec, 0, "thrust")[m] * STATION).max()
+    roll = sum(rotor_out(rec, r, "Mx") for r in range(2))[m]
+    yaw = sum(rotor_out(rec, r, "Mz") + rotor_out(rec, r, "Qz") for r in range(2))[m]
+    assert np.abs(roll).max() < 1e-13 * scale and np.abs(yaw).max() < 1e-13 * scale
