@@ -7,7 +7,7 @@ namedtuple of ints and int arrays, the compiled face of the layout), Python read
 
 State vector (blocks in this order, offsets from the declared sizes):
 
-    y = [ q (n_q) | qdot (n_q) | aero (n_b n_p 8) | inflow (1 or 3) | control (2) ]
+    y = [ q (n_q) | qdot (n_q) | aero (n_b n_p 8) | inflow (1 or 3) | control (2) | wing_aero (2 x 8) ]
 
     q, qdot   joint coordinates and rates, in the tree's body order (names: x, z, delta, psi, beta_k,
               theta_k, zeta_k); units m, rad and m/s, rad/s
@@ -17,6 +17,8 @@ State vector (blocks in this order, offsets from the declared sizes):
     inflow    uniform induced velocity v0 (m/s; inflow/pitt_peters.py), or the three Pitt-Peters states
               v0, v1c, v1s (m/s, shaft axes; inflow/three_state.py)
     control   speed command U_c (m/s) and its rate U_c_dot (m/s^2) (control/command_filter.py)
+    wing_aero section states of the wing's two parts (free, then immersed in the slipstream), N_SECTION_STATES
+              each (the count aero/wing.py declares, WING_AERO_STATES); 0 unless wing.dynamic_stall is on
 
 Plant inputs u (INPUTS): the accelerations of the driving constraints, rad/s^2 --
 ``collective`` drives every blade's pitch theta_k, ``tilt`` the wing tilt delta, ``rotor`` the azimuth psi --
@@ -36,6 +38,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .aero.section import N_SECTION_STATES
+from .aero.wing import WING_AERO_STATES, WING_PARTS
 
 BLOCK_DOC = {
     "q": ("joint coordinates (table below)", "m, rad"),
@@ -46,6 +49,9 @@ BLOCK_DOC = {
     "inflow": ("uniform induced velocity v0, positive along -n (the hover downwash); with the three-state "
                "model then v1c, v1s (shaft axes: v = v0 + (r/R)(v1c cos psi + v1s sin psi))", "m/s"),
     "control": ("speed command U_c, then its rate U_c_dot", "m/s, m/s^2"),
+    "wing_aero": ("section states of the wing's parts, part-major: the free part, then the part in the "
+                  "slipstream, the same 8 states as a blade section's (held at 0 unless wing.dynamic_stall is "
+                  "on)", "see aerodynamics.md"),
 }
 
 INPUTS = ("collective", "tilt", "rotor", "cyclic_c", "cyclic_s")
@@ -89,7 +95,7 @@ Addresses = namedtuple(
     ["fuselage", "wing", "hub", "blade",  # bodies (blade: (n_b,) int64)
      "x", "z", "tilt", "azimuth", "flap", "pitch", "lag",  # coordinates (flap, pitch, lag: (n_b,) int64)
      "drive", "driven",  # (n_q,) int64: input per coordinate (DRIVE_*); 1 where driven or clamped
-     "q", "qdot", "aero", "inflow", "control", "n_y",  # state block offsets and size
+     "q", "qdot", "aero", "inflow", "control", "wing_aero", "n_y",  # state block offsets and size
      "n_inflow"],  # inflow states: 1 (uniform) or 3 (three-state Pitt-Peters)
 )
 
@@ -117,7 +123,7 @@ class Layout:
         bodies, coordinates = tuple(bodies), tuple(coordinates)
         nq = len(coordinates)
         sizes = dict(q=nq, qdot=nq, aero=AERO_STATES_PER_POINT * n_blades * n_points, inflow=n_inflow,
-                     control=CONTROL_STATES)
+                     control=CONTROL_STATES, wing_aero=WING_AERO_STATES)
         blocks, start = {}, 0
         for name, n in sizes.items():
             blocks[name] = slice(start, start + n)
@@ -177,7 +183,7 @@ class Layout:
             pitch=self.blade_coordinates("theta"), lag=self.blade_coordinates("zeta"),
             drive=drive, driven=(drive != DRIVE_FREE).astype(np.int64),
             q=b["q"].start, qdot=b["qdot"].start, aero=b["aero"].start, inflow=b["inflow"].start,
-            control=b["control"].start, n_y=n_y, n_inflow=self.n_inflow)
+            control=b["control"].start, wing_aero=b["wing_aero"].start, n_y=n_y, n_inflow=self.n_inflow)
 
     def state_names(self) -> list[str]:
         """A readable name for every component of y."""
@@ -189,7 +195,14 @@ class Layout:
         if self.n_inflow == 3:
             names += ["induced velocity cosine harmonic v1c", "induced velocity sine harmonic v1s"]
         names += ["speed command U_c", "speed command rate U_c_dot"]
+        for p in ("free", "immersed"):
+            names += [f"wing aero state {s} of the {p} part" for s in range(N_SECTION_STATES)]
         return names
+
+    def wing_aero_states(self, y: np.ndarray) -> np.ndarray:
+        """The wing_aero block of y (..., n_y) as (..., WING_PARTS, N_SECTION_STATES), a view."""
+        a = y[..., self.blocks["wing_aero"]]
+        return a.reshape(a.shape[:-1] + (WING_PARTS, N_SECTION_STATES))
 
     def output_names(self) -> list[str]:
         return list(OUTPUTS) + [f"pitch_link_moment[{k}]" for k in range(self.n_blades)]

@@ -97,10 +97,14 @@ def rotor_group(ac: Aircraft, cyclic_omega: float = 0.0) -> Rotor:
 
 
 def wing_group(ac: Aircraft) -> Wing:
-    w = ac.wing
+    w, r = ac.wing, ac.rotor
+    # the wing's unsteady section takes the blade sections' model settings (one home: rotor.*), its own switch
+    opts = SectionOptions(tc_factor=r.bl_time_constant_factor, fade_speed=r.low_speed_fade_m_s,
+                          blend_lo=r.blend_start_deg * DEG, blend_hi=r.blend_end_deg * DEG, dynamic_stall=1.0)
     return Wing(ac=np.array(w.aero_centre_offset_m, float), area=w.area_m2, chord=w.chord_m,
                 airfoil=airfoil_model(load_airfoil(w.airfoil)), slipstream=bool(w.slipstream), span=w.span_m,
-                rotor_station=w.rotor_station_m, slip_distance=ac.slipstream_distance_m)
+                rotor_station=w.rotor_station_m, slip_distance=ac.slipstream_distance_m,
+                dynamic_stall=bool(w.dynamic_stall), section_options=opts)
 
 
 def structure_group(ac: Aircraft) -> Structure:

@@ -38,7 +38,8 @@ from numba import njit
 from .aero.blade_element import blade_element_loads
 from .aero.fuselage import fuselage_drag
 from .aero.slipstream import immersed_fraction, slipstream_velocity
-from .aero.wing import wing_loads
+from .aero.section import N_SECTION_STATES
+from .aero.wing import WING_AERO_STATES, wing_loads, wing_section_loads
 from .control.collective import advance_ratio, thrust_coefficient
 from .inflow.pitt_peters import inflow_rate
 from .inflow.three_state import three_state_rate
@@ -58,10 +59,12 @@ Rotor = namedtuple("Rotor", ["radius", "solidity", "lift_slope", "sections", "ai
 Pitt-Peters apparent-mass factor M11 (inflow), blade CM radius (m), natural frequency of the cyclic pitch
 tracking law (rad/s; 0: no cyclic, every blade follows the collective alone, the paper's pitch drive)."""
 Wing = namedtuple("Wing", ["ac", "area", "chord", "airfoil", "slipstream", "span", "rotor_station",
-                           "slip_distance"])
+                           "slip_distance", "dynamic_stall", "section_options"])
 """aerodynamic centre from the pivot in the wing frame (3,) (m), area (m^2), chord (m), aero.Airfoil; the
 slipstream on the wing (bool), span (m), spanwise station of the rotor (m), distance along the shaft from the
-disk to the aerodynamic centre (m)."""
+disk to the aerodynamic centre (m); dynamic_stall (bool: each part an unsteady section with its states in the
+wing_aero block, aero/wing.py ``wing_section_loads``; false: the static table, the paper's) and its
+aero.SectionOptions."""
 Fuselage = namedtuple("Fuselage", ["f_x", "f_z"])
 """flat-plate areas along X and Z (m^2)."""
 Structure = namedtuple("Structure", ["c_lag", "k_lag", "beta_droop", "beta_up", "k_stop", "c_stop"])
@@ -255,9 +258,29 @@ def slipstream_flow(m, w, W, W_slip):
 
 
 @njit(cache=True, _nrt=False)
-def wing_stage(m, w):
+def wing_part(m, w, y, part, W, pitch_rate, area, F, M):
+    """Loads F, M (world, about the aerodynamic centre) of one wing part of the given area in the flow W; with
+    m.wing.dynamic_stall its section states y[wing_aero + part block] and their rates into w.ydot, else the
+    static table and zero rates. Returns (alpha, V)."""
+    wg = m.wing
+    c_hat, n_hat = w.tmp[1], w.tmp[2]
+    k0 = m.addr.wing_aero + part * N_SECTION_STATES
+    x, xdot = y[k0:k0 + N_SECTION_STATES], w.ydot[k0:k0 + N_SECTION_STATES]
+    if wg.dynamic_stall:
+        alpha, V, _, _, _ = wing_section_loads(c_hat, n_hat, W, pitch_rate, m.air.rho, m.air.a_sound, area,
+                                               wg.chord, wg.airfoil, wg.section_options, x, xdot, F, M)
+        return alpha, V
+    for k in range(N_SECTION_STATES):
+        xdot[k] = 0.0
+    alpha, V, _, _ = wing_loads(c_hat, n_hat, W, m.air.rho, area, wg.chord, wg.airfoil, F, M)
+    return alpha, V
+
+
+@njit(cache=True, _nrt=False)
+def wing_stage(m, w, y):
     """Stage 3a: wing loads at the aerodynamic centre, the free part in the flight's wind and the immersed part
-    in the slipstream (f = 0: the paper's wing), applied to the wing body; lift, drag, alpha into diag."""
+    in the slipstream (f = 0: the paper's wing), applied to the wing body; lift, drag, alpha into diag; the
+    wing's section-state rates into w.ydot (zero unless wing.dynamic_stall)."""
     a, d, g = m.addr, w.tree_data, w.diag
     i = a.wing
     Rw = d.R[i]
@@ -268,15 +291,20 @@ def wing_stage(m, w):
     for c in range(3):
         c_hat[c] = Rw[c, 2]
         n_hat[c] = -Rw[c, 0]
+    # nose-up pitch rate omega . s, s = c x n = -(wing +y): minus the tilt rate (aero/wing.py)
+    om = d.omega[i]
+    pitch_rate = -(om[0] * Rw[0, 1] + om[1] * Rw[1, 1] + om[2] * Rw[2, 1])
     f, v_s = slipstream_flow(m, w, W, W_s)
-    S, ch, af, rho = m.wing.area, m.wing.chord, m.wing.airfoil, m.air.rho
-    alpha, _, _, _ = wing_loads(c_hat, n_hat, W, rho, S * (1.0 - f) if f > 0.0 else S, ch, af, Fw, Mw)
+    S = m.wing.area
+    alpha, _ = wing_part(m, w, y, 0, W, pitch_rate, S * (1.0 - f) if f > 0.0 else S, Fw, Mw)
     alpha_s, V_s = 0.0, 0.0
     if f > 0.0:
-        alpha_s, V_s, _, _ = wing_loads(c_hat, n_hat, W_s, rho, S * f, ch, af, F_s, M_s)
+        alpha_s, V_s = wing_part(m, w, y, 1, W_s, pitch_rate, S * f, F_s, M_s)
         for c in range(3):
             Fw[c] += F_s[c]
             Mw[c] += M_s[c]
+    else:  # no immersed part: its states decay with the flight's flow (zero area, no load)
+        wing_part(m, w, y, 1, W, pitch_rate, 0.0, F_s, M_s)
     for c in range(3):
         w.f_app[i, c] += Fw[c]
     w.n_app[i, 0] += Mw[0] + r[1] * Fw[2] - r[2] * Fw[1]
@@ -353,8 +381,10 @@ def plant_loads(m, w, y):
                   OUT.fus_Fx, OUT.fus_Fz, OUT.wing_alpha_slip, OUT.wing_V_slip, OUT.wing_immersed,
                   OUT.slip_velocity):
             g[o] = 0.0
+        for k in range(WING_AERO_STATES):
+            w.ydot[a.wing_aero + k] = 0.0
     else:
-        wing_stage(m, w)
+        wing_stage(m, w, y)
         fuselage_stage(m, w)
     structure_stage(m, w, y)
     mb.generalized_forces(m.tree, w.tree_data, w.f_app, w.n_app, m.air.gravity, w.q_joint)
@@ -444,6 +474,7 @@ def plant_derivatives(m, w, y, u):
     plant_accelerations(m, w, y, u)
 
 
-__all__ = ["Air", "Rotor", "Wing", "Fuselage", "Structure", "Gear", "kinematics", "rotor_loads", "wing_stage",
+__all__ = ["Air", "Rotor", "Wing", "Fuselage", "Structure", "Gear", "kinematics", "rotor_loads", "wing_part",
+           "wing_stage",
            "fuselage_stage", "structure_stage", "plant_loads", "inflow_rates", "plant_accelerations",
            "mean_pitch", "cyclic_pitch_drive", "plant_derivatives"]

@@ -54,7 +54,7 @@ def test_wing_stage_is_the_static_table():
     U, delta = 60.0, math.radians(80.0)
     sim = sim_at(delta=delta, x_dot=U)
     kinematics(sim.model, sim.work, sim.y)
-    wing_stage(sim.model, sim.work)
+    wing_stage(sim.model, sim.work, sim.y)
     g = sim.work.diag
     tab = load_airfoil(AC.wing.airfoil)
     a = math.radians(10.0)

@@ -17,6 +17,23 @@ W = v_air - v_ac, the air velocity relative to the aerodynamic centre (m/s).  Th
     moment about the aerodynamic centre:          M = q S chord cm s
 V = 0 (exactly) gives alpha = 0 and zero loads.
 
+Unsteady wing section (``wing_section_loads``; option wing.dynamic_stall) [ours]
+-------------------------------------------------------------------------------
+The same section kernel as the blades (section.py: Leishman-Nguyen attached flow, Leishman-Beddoes 1989
+separated flow and vortex, dynamic_stall.py, blended to the same full-circle table beyond 22-32 deg), one
+section per wing part with its own N_SECTION_STATES states x (the layout's block ``wing_aero``, WING_PARTS
+parts: the free part, then the part immersed in the slipstream), in the (c, n, s) axes above:
+
+    U_T = -w_c,  U_P = w_n                      (so alpha = atan2(U_P, U_T), as above)
+    q_pitch = omega_wing . s                    (rad/s, nose-up: the tilt rate; the fuselage does not pitch)
+    (F_N, F_C, M) = section_loads(U_T, U_P, q_pitch, chord, rho, a, x)     per unit span (N/m, N m/m)
+    F = (area / chord) (F_N n + F_C c),   M = (area / chord) M s          (about the aerodynamic centre, c/4)
+
+The section's M = min(V / a, 0.95) enters through its constants' Mach rows.  Held at a fixed angle the states
+settle and the loads tend to the section's steady model (the Kirchhoff fit of the table below 22 deg, the table
+itself beyond 32 deg), not exactly to the table of ``wing_loads``: that is why the option is off by default
+(the paper's wing is the static table).
+
 Units: SI (m, m^2, m/s, kg/m^3, N, N m, rad).
 """
 
@@ -26,9 +43,15 @@ import math
 
 import numba
 
+from .section import N_SECTION_STATES, section_loads
 from .tables import table_lookup
 
-__all__ = ["wing_loads"]
+__all__ = ["wing_loads", "wing_section_loads", "WING_PARTS", "WING_AERO_STATES"]
+
+WING_PARTS = 2
+"""Wing parts with their own section: the free part (index 0) and the part in the slipstream (index 1)."""
+WING_AERO_STATES = WING_PARTS * N_SECTION_STATES
+"""The wing's declared state count (the layout's block ``wing_aero``): part-major, N_SECTION_STATES each."""
 
 
 @numba.njit(cache=True)
@@ -70,3 +93,25 @@ def wing_loads(c_hat, n_hat, W, rho, area, chord, airfoil, F_out, M_out):
     M_out[1] = km * s1
     M_out[2] = km * s2
     return alpha, V, cl, cd
+
+
+@numba.njit(cache=True, _nrt=False)
+def wing_section_loads(c_hat, n_hat, W, pitch_rate, rho, a_sound, area, chord, airfoil, opts, x, xdot, F_out,
+                       M_out):
+    """The unsteady wing section (module docstring): writes F_out (3,) [N], M_out (3,) [N m] (world, about the
+    aerodynamic centre) and xdot (N_SECTION_STATES,) [1/s] from the states x; returns (alpha [rad], V [m/s],
+    C_N, C_C, C_M).  pitch_rate: rad/s about s, nose-up."""
+    wc = W[0] * c_hat[0] + W[1] * c_hat[1] + W[2] * c_hat[2]
+    wn = W[0] * n_hat[0] + W[1] * n_hat[1] + W[2] * n_hat[2]
+    FN, FC, MM, alpha, V, CN, CC, CM = section_loads(-wc, wn, pitch_rate, chord, rho, a_sound, airfoil, opts, x,
+                                                     xdot)
+    span = area / chord
+    s0 = c_hat[1] * n_hat[2] - c_hat[2] * n_hat[1]
+    s1 = c_hat[2] * n_hat[0] - c_hat[0] * n_hat[2]
+    s2 = c_hat[0] * n_hat[1] - c_hat[1] * n_hat[0]
+    for k in range(3):
+        F_out[k] = span * (FN * n_hat[k] + FC * c_hat[k])
+    M_out[0] = span * MM * s0
+    M_out[1] = span * MM * s1
+    M_out[2] = span * MM * s2
+    return alpha, V, CN, CC, CM

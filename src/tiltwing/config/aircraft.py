@@ -167,6 +167,9 @@ class Wing(ConfigModel):
     rotor_station_m: Float = F(0.0, "spanwise station of the rotor hub on the wing, from mid-span (sets the "
                                "immersed fraction of the span with the slipstream radius)", "m",
                                check="within +-span_m / 2")
+    dynamic_stall: Bool = F(False, "each wing part an unsteady section (Leishman-Nguyen attached flow with the "
+                            "Leishman-Beddoes 1989 separated flow and vortex, the blades' section kernel, 8 states "
+                            "per part); off: the static full-circle table (the paper's wing)")
 
     tilt_min_rad = si("tilt_min_deg", DEG, "rad")
     tilt_max_rad = si("tilt_max_deg", DEG, "rad")
