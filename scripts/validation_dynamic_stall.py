@@ -23,7 +23,10 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from validation_aero import FIG, QUANTITIES, ROOT, errors, frames, load, simulate, theodorsen  # noqa: E402
 
 from tiltwing.aero import harmonic_pitch, make_bl_table, run_section  # noqa: E402
-from tiltwing.aero.bl_constants import C_NA0_NACA0012, COL_KI  # noqa: E402
+from tiltwing.aero.airfoil import bl_fit_report, fit_separation, load_airfoil, separation_points  # noqa: E402
+from tiltwing.aero.bl_constants import (  # noqa: E402
+    C_NA0_NACA0012, COL_ALPHA1, COL_CD0, COL_CN1, COL_CNA0, COL_KI, COL_MACH, COL_S1, COL_S2, MACH_POINTS,
+)
 
 GROUPS = {
     "deep dynamic stall": (8102, 8214, 8220, 9217, 14208, 14220),
@@ -80,6 +83,71 @@ def before_fix_table():
     t = make_bl_table(indicial=(0.3, 0.14, 0.7, 0.53))
     t[:, COL_KI] = 1.0
     return t
+
+
+STATIC_FRAME = 12300
+"""TM-84245's slowest loop (k = 0.001, M = 0.204, 10-30 deg): its upstroke is the static polar at M = 0.2."""
+
+
+def frame_separation_fit(frame=STATIC_FRAME):
+    """(M, alpha1, S1, S2) (rad) fitted (airfoil.fit_separation) to a near-static frame's upstroke below 25 deg:
+    C_N = C_L cos a + (C_D - C_D0) sin a, lift slope C_Na0 / beta."""
+    M = frames()[frame][0]
+    a, cl = load(frame, "cl")
+    ad, cd = load(frame, "cd")
+    up, upd = np.gradient(a) >= 0.0, np.gradient(ad) >= 0.0
+    x = np.radians(a[up])
+    cd_at = np.interp(a[up], ad[upd], cd[upd])
+    cn = cl[up] * np.cos(x) + (cd_at - make_bl_table()[0, COL_CD0]) * np.sin(x)
+    sel = a[up] <= 25.0
+    f = separation_points(x[sel], cn[sel], C_NA0_NACA0012 / math.sqrt(1.0 - M * M))
+    return (M, *fit_separation(x[sel], f))
+
+
+def _with_separation(t, i, alpha1, S1, S2):
+    """Row i of t with the static separation constants replaced and C_N1 the steady C_N at alpha1 (f = 0.7)."""
+    t[i, COL_ALPHA1], t[i, COL_S1], t[i, COL_S2] = alpha1, S1, S2
+    M = t[i, COL_MACH]
+    t[i, COL_CN1] = t[i, COL_CNA0] / math.sqrt(1.0 - M * M) * 0.25 * (1.0 + math.sqrt(0.7)) ** 2 * alpha1
+
+
+def static_constant_sets():
+    """{label: constants}: the tabulated set, and the static separation constants (alpha1, S1, S2, C_N1) at
+    M <= 0.3 taken from static data instead (the UnsteadyAero practice: constants from the static polar)."""
+    sk = bl_fit_report(load_airfoil("naca0012_re5e6"))[0]
+    sk = (sk["alpha1"], sk["S1"], sk["S2"])
+    a = make_bl_table()
+    for i, M in enumerate(MACH_POINTS):
+        if M <= 0.3:
+            _with_separation(a, i, *sk)
+    M2, *fr = frame_separation_fit()
+    base = make_bl_table()
+    row = base[0] + (base[1] - base[0]) * (M2 / MACH_POINTS[1])  # a row at M2, linear between M = 0 and 0.3
+    b = np.ascontiguousarray(np.vstack([base[:1], row[None], base[1:]]))
+    b[1, COL_MACH] = M2
+    for i in (0, 1):
+        _with_separation(b, i, *fr)
+    _with_separation(b, 2, *sk)
+    return {"tabulated (Leishman & Crouse 1989; today)": make_bl_table(),
+            "M <= 0.3 from the Sheldahl-Klimas static table, Re = 5e6": a,
+            f"M <= {M2:.2f} from TM-84245 frame {STATIC_FRAME} (static), M = 0.3 Sheldahl-Klimas": b}, fr, sk
+
+
+def static_constants_table():
+    """Markdown: the group means (dynamic stall) with each set of static separation constants."""
+    sets, fr, sk = static_constant_sets()
+    d = [f"{math.degrees(v):.2f}" for v in fr] + [f"{math.degrees(v):.2f}" for v in sk]
+    rows = [f"Fitted (alpha1, S1, S2, deg): frame {STATIC_FRAME} {d[0]}, {d[1]}, {d[2]}; Sheldahl-Klimas Re = 5e6 "
+            f"{d[3]}, {d[4]}, {d[5]}", "",
+            "| static separation constants | deep C_L / C_D / C_M | quasi-static C_L | attached C_L / C_D / C_M |",
+            "|---|---|---|---|"]
+    for label, cons in sets.items():
+        e = {f: errors(f, dynamic_stall=True, constants=cons) for g in GROUPS.values() for f in g}
+        mean = {g: [np.mean([e[f][q][0] for f in GROUPS[g]]) for q in QUANTITIES] for g in GROUPS}
+        dp, qs, at = mean["deep dynamic stall"], mean["quasi-static stall"], mean["attached (light stall at the top)"]
+        rows.append(f"| {label} | {dp[0]:.3f} / {dp[1]:.3f} / {dp[2]:.3f} | {qs[0]:.3f} | "
+                    f"{at[0]:.3f} / {at[1]:.3f} / {at[2]:.3f} |")
+    return "\n".join(rows)
 
 
 def total_lift(k, M=0.05, constants="auto", c=0.5, amp=0.5 * math.pi / 180, ppc=256):
@@ -187,6 +255,8 @@ def main(argv=None):
     print(frame_table())
     print("\ntotal attached normal force against Theodorsen, M = 0.05 (model / Theodorsen - 1)\n")
     print(theodorsen_table())
+    print("\nstatic separation constants from static data (group means, dynamic stall)\n")
+    print(static_constants_table())
     if not a.no_figures:
         import matplotlib
 

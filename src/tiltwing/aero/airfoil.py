@@ -88,6 +88,7 @@ from .tables import AirfoilTable, TableError, load_c81, load_csv, packaged_table
 __all__ = [
     "Airfoil", "AirfoilTableError", "PACKAGED_AIRFOILS", "packaged_airfoil_path", "load_airfoil", "check_airfoil",
     "is_packaged_naca0012", "fit_bl_constants", "bl_fit_report", "airfoil_model", "lift_slope",
+    "separation_points", "fit_separation",
 ]
 
 Airfoil = namedtuple("Airfoil", ["bl", "alpha", "mach", "cl", "cd", "cm"])
@@ -274,6 +275,28 @@ def _grid_fit(x, f, a1_grid, s1_grid, s2_grid):
     return float(a1_grid[i]), float(s1_grid[i1[i]]), float(s2_grid[i2[i]])
 
 
+def separation_points(x, c_n, c_na):
+    """f = (2 sqrt k - 1)^2, k = c_n / (c_na x) clipped to [1/4, 1] (docstring item 2): the separation point of
+    each normal force c_n (profile-drag part removed) at x = alpha - alpha0 (rad) with the lift slope c_na."""
+    k = np.clip(np.asarray(c_n) / (c_na * np.asarray(x)), 0.25, 1.0)
+    return (2.0 * np.sqrt(k) - 1.0) ** 2
+
+
+def fit_separation(x, f, hi=SEPARATION_RANGE[1]):
+    """(alpha1, S1, S2) (rad) of the exponential separation-point form that fits the points (x rad, f) by
+    least squares (docstring item 2: nested grids, alpha1 in [2 deg, hi])."""
+    x, f = np.asarray(x, float), np.asarray(f, float)
+    h, q = 0.25 * _DEG, math.log(200.0) / 80  # alpha1 step (rad), log step of S1, S2 (0.1 .. 20 deg)
+    s_grid = 0.1 * _DEG * np.exp(np.arange(81) * q)
+    a1, s1, s2 = _grid_fit(x, f, np.arange(2.0 * _DEG, hi + 1e-9, h), s_grid, s_grid)
+    zoom = np.arange(-20, 21)
+    for _ in range(3):  # +-2 steps of the previous grid in 41 points
+        h, q = 0.1 * h, 0.1 * q
+        a1, s1, s2 = _grid_fit(x, f, np.clip(a1 + zoom * h, 2.0 * _DEG, hi), s1 * np.exp(zoom * q),
+                               s2 * np.exp(zoom * q))
+    return a1, s1, s2
+
+
 def _separation_fit(table: AirfoilTable, m: int, slope: float, a0: float, cd0: float):
     """(alpha1, S1, S2, selection, f_m, C_N RMS misfit) of Mach row m (docstring item 2)."""
     a, cl, cd = table.alpha, table.cl[m], table.cd[m]
@@ -286,16 +309,8 @@ def _separation_fit(table: AirfoilTable, m: int, slope: float, a0: float, cd0: f
                       f"(need {MIN_SEPARATION_POINTS})")
     x = a[sel] - a0
     target = cl[sel] * np.cos(a[sel]) + (cd[sel] - cd0) * np.sin(a[sel])
-    k = np.clip(target / (slope * x), 0.25, 1.0)
-    f = (2.0 * np.sqrt(k) - 1.0) ** 2
-    h, q = 0.25 * _DEG, math.log(200.0) / 80  # alpha1 step (rad), log step of S1, S2 (0.1 .. 20 deg)
-    s_grid = 0.1 * _DEG * np.exp(np.arange(81) * q)
-    a1, s1, s2 = _grid_fit(x, f, np.arange(2.0 * _DEG, hi + 1e-9, h), s_grid, s_grid)
-    zoom = np.arange(-20, 21)
-    for _ in range(3):  # +-2 steps of the previous grid in 41 points
-        h, q = 0.1 * h, 0.1 * q
-        a1, s1, s2 = _grid_fit(x, f, np.clip(a1 + zoom * h, 2.0 * _DEG, hi), s1 * np.exp(zoom * q),
-                               s2 * np.exp(zoom * q))
+    f = separation_points(x, target, slope)
+    a1, s1, s2 = fit_separation(x, f, hi)
     n_below = int(np.sum(x <= a1))
     if a1 >= hi - 0.5 * _DEG or n - n_below < 2:
         raise _refuse(table, m, _nearest(table, a0 + hi), f"no stall within alpha0 + {math.degrees(hi):g} deg: "
