@@ -28,11 +28,15 @@ from tiltwing.timeloop import Simulation, run, run_attributes  # noqa: E402
 FIG = ROOT / "docs" / "figures" / "flight_dynamic_stall.png"
 
 
-CASES = {"default": (False, False), "blades": (True, False), "wing": (False, True), "both": (True, True)}
-"""(rotor.dynamic_stall, wing.dynamic_stall) of each flight."""
+CASES = {"default": (False, False), "blades": (True, False), "wing": (False, True), "both": (True, True),
+         "wing, attached only": (False, True, False)}
+"""(rotor.dynamic_stall, wing.dynamic_stall[, the wing section's separated-flow states]) of each flight.  The
+last is an experiment, not a configuration: the wing's unsteady section with its dynamic-stall states held
+(the attached states and the static Kirchhoff stall only), to tell the wing's dynamic stall from the section
+model's steady difference to the table."""
 
 
-def fly(blades: bool, wing: bool = False):
+def fly(blades: bool, wing: bool = False, wing_separated: bool = True):
     """(Records, Dataset) of the packaged flight with the blades' and the wing's dynamic stall on or off."""
     import tomllib
 
@@ -43,6 +47,9 @@ def fly(blades: bool, wing: bool = False):
     ac = aircraft_from_dict(d, base_dir=ROOT / "src" / "tiltwing" / "data")
     sc = load_scenario()
     sim = Simulation(ac, sc)
+    if not wing_separated:  # the experiment of CASES: the wing section's separated-flow states held at 0
+        w = sim.model.wing
+        sim.model = sim.model._replace(wing=w._replace(section_options=w.section_options._replace(dynamic_stall=0.0)))
     monitor = Monitor(sim.model, sim.layout, sc.solver.output_step_s)
     failure = run(sim, monitor=monitor)
     rec = sim.records(0, sim.n_rec)
@@ -91,7 +98,8 @@ def figure(recs, dss):
     im = axs[0].pcolormesh(t, r, sep.T, shading="nearest", cmap="magma_r", vmin=0.0, vmax=1.0)
     tv, rv = np.nonzero(vortex)
     axs[0].plot(t[tv], r[rv], "c.", ms=2, label="leading-edge vortex shed (tau_v > 0), any blade")
-    fig.colorbar(im, ax=axs[0], label="separated fraction 1 - f'' (max over blades)")
+    fig.colorbar(im, ax=axs[0], location="top", fraction=0.08, pad=0.12,
+                 label="separated fraction 1 - f'' (max over blades)")
     axs[0].set_ylabel("section radius (m)")
     axs[0].legend(fontsize=8, loc="upper left")
     axs[0].set_title("Blade sections with dynamic stall on: where the flow separates", fontsize=10)
@@ -120,8 +128,7 @@ def figure(recs, dss):
     axs[3].legend(fontsize=8)
     fig.suptitle("The paper's flight (spin-up, climb, hover, conversion, cruise) with dynamic stall on blades and "
                  "wing", fontsize=11)
-    fig.tight_layout()
-    fig.savefig(FIG, dpi=100)
+    fig.savefig(FIG, dpi=100, bbox_inches="tight")
     plt.close(fig)
     return FIG
 
@@ -131,7 +138,8 @@ def main():
     recs = {k: v[0] for k, v in runs.items()}
     dss = {k: v[1] for k, v in runs.items()}
     sums = {k: summary(v) for k, v in dss.items()}
-    print("| | default (four-state blades, static wing) | dynamic stall: blades | wing | both |\n|---|---|---|---|---|")
+    print("| | default (four-state blades, static wing) | dynamic stall: blades | wing | both | wing section without "
+          "its dynamic-stall states (experiment) |\n|---|---|---|---|---|---|")
     for key, label in (("alt12", "altitude at 12 s (ft)"), ("kt30", "speed at 30 s (kt)"),
                        ("alt30", "altitude at 30 s (ft)"), ("thrust", "peak thrust (kN)"),
                        ("wing_lift", "peak wing lift in the conversion, 12-26 s (kN)"),
@@ -152,6 +160,13 @@ def main():
         ts = tw[stw & fast]
         print(f"wing: past the stall onset (|C_N'| > C_N1, airspeed > 10 m/s) from t = {ts[0]:.2f} to {ts[-1]:.2f} s; "
               f"its angle then {aw[stw & fast].max():.1f} .. {aw[stw & fast].min():.1f} deg")
+        seg = (tw >= ts[0]) & (tw <= ts[-1])
+        with np.errstate(invalid="ignore", divide="ignore"):
+            k = np.abs(np.gradient(np.radians(aw), tw)) * load_aircraft().wing.chord_m / (2.0 * Vw)
+        below = tw[(tw > ts[0]) & (aw < 14.0)]
+        print(f"  reduced frequency k = alpha_dot c / (2 V) there: {k[seg].min():.4f} .. {k[seg].max():.4f} "
+              f"(median {np.median(k[seg]):.4f}); the angle passes 14 deg at {below[0]:.2f} s, the section "
+              f"reattaches (|C_N'| < C_N1) {ts[-1] - below[0]:.2f} s later")
     conv = fast & (tw > 12.0) & (tw < 26.0)
     rate = np.gradient(aw, tw)
     print(f"wing angle in the conversion (airspeed > 10 m/s): {aw[conv].max():.1f} down to {aw[conv].min():.1f} deg, "
@@ -159,6 +174,10 @@ def main():
     sc = load_scenario()
     for name, ds in dss.items():
         print(name, "Table 1:", "; ".join(c.line() for c in criteria(ds, sc)))
+    for c in ("wing", "wing, attached only"):
+        print(f"altitude difference, {c} - default (ft): " + ", ".join(
+            f"{at(dss[c], 'altitude_ft', x) - at(dss['default'], 'altitude_ft', x):+.2f} at {x:g} s"
+            for x in (20.0, 21.0, 22.0, 24.0, 26.0, 30.0)))
     d0, d1 = dss["default"], dss["both"]
     conv_t = (d0.time.values >= 12.0) & (d0.time.values <= 26.0)
     dl = np.abs(d1.wing_lift.values - d0.wing_lift.values)[conv_t]
