@@ -3,7 +3,7 @@
     plant_loads(m, w, y)            kinematics, rotor, airframe, structure, generalized forces, inflow rate
     plant_accelerations(m, w, y, u) the driven solve with u, qdot and qddot into w.ydot, the drive outputs
 
-Together they are dx/dt = f(t, x, u) of the plant's states x = (q, qdot, aero, inflow) (layout.py), u the
+Together they are dx/dt = f(t, x, u) of the plant's states x = (q, qdot, aero, inflow, wing_aero) (layout.py), u the
 accelerations of the driving constraints (rad/s^2). The plant outputs (thrust, wing and fuselage loads, the
 Lagrange multipliers, ...) are written into w.diag at their OUT address; the controller reads them there.
 Each stage below is one step of the evaluation; every stage is a short compiled function:
@@ -17,8 +17,9 @@ Each stage below is one step of the evaluation; every stage is a short compiled 
     V_ip = |v_hub - V_ax n| (v_hub relative to the air) and the azimuth of its downstream direction;
  3. airframe: wing at its aerodynamic centre (aero/wing.py) with chord c = wing +z, normal n = wing -x, in two
     parts when the slipstream is on: the immersed fraction f of the span (aero/slipstream.py) in the flight's
-    wind plus the slipstream velocity -v_s n, the rest in the flight's wind; the fuselage flat plate
-    (aero/fuselage.py) at its CM;
+    wind plus the slipstream velocity -v_s n, the rest in the flight's wind; each part the static table, or with
+    wing.dynamic_stall an unsteady section (aero/wing.py wing_section_loads) with its states in the wing_aero
+    block and the nose-up pitch rate -d(delta)/dt; the fuselage flat plate (aero/fuselage.py) at its CM;
  4. structure: lag dampers and springs, flap stops, landing gear (structure.py), as joint forces;
  5. generalized forces Lhat with gravity (multibody/kernels.py) and the inflow rates (inflow/pitt_peters.py,
     uniform; inflow/three_state.py, forced by T, M_c, L_s);
