@@ -23,9 +23,10 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from validation_aero import FIG, QUANTITIES, ROOT, errors, frames, load, simulate, theodorsen  # noqa: E402
 
 from tiltwing.aero import harmonic_pitch, make_bl_table, run_section  # noqa: E402
-from tiltwing.aero.airfoil import bl_fit_report, fit_separation, load_airfoil, separation_points  # noqa: E402
+from tiltwing.aero.airfoil import bl_fit_report, fit_moment, fit_separation, load_airfoil, separation_points  # noqa: E402
 from tiltwing.aero.bl_constants import (  # noqa: E402
-    C_NA0_NACA0012, COL_ALPHA1, COL_CD0, COL_CN1, COL_CNA0, COL_KI, COL_MACH, COL_S1, COL_S2, MACH_POINTS,
+    C_NA0_NACA0012, COL_ALPHA1, COL_CD0, COL_CM0, COL_CN1, COL_CNA0, COL_K0, COL_K1, COL_K2, COL_KI, COL_MACH, COL_S1, COL_S2,
+    COL_TF, COL_TP, MACH_POINTS,
 )
 
 GROUPS = {
@@ -42,9 +43,9 @@ def regime(frame):
     return next(g for g, fs in GROUPS.items() if frame in fs)
 
 
-def peaks(frame):
+def peaks(frame, **options):
     """(C_L max, alpha at it, C_M min, alpha at it) of the dynamic-stall model's last cycle (deg)."""
-    m, h, sl = simulate(frame, **DS)
+    m, h, sl = simulate(frame, **DS, **options)
     a = np.degrees(h.alpha[sl])
     i, j = int(np.argmax(h.C_L[sl])), int(np.argmin(h.C_M[sl]))
     return float(h.C_L[sl][i]), float(a[i]), float(h.C_M[sl][j]), float(a[j])
@@ -90,63 +91,134 @@ STATIC_FRAME = 12300
 
 
 def frame_separation_fit(frame=STATIC_FRAME):
-    """(M, alpha1, S1, S2) (rad) fitted (airfoil.fit_separation) to a near-static frame's upstroke below 25 deg:
-    C_N = C_L cos a + (C_D - C_D0) sin a, lift slope C_Na0 / beta."""
+    """{M, alpha1, S1, S2 (rad), K (K0, K1, K2)} fitted to a near-static frame's upstroke below 25 deg:
+    separation (airfoil.fit_separation) to C_N = C_L cos a + (C_D - C_D0) sin a with the lift slope C_Na0 / beta,
+    then the moment constants (airfoil.fit_moment) to its C_M - C_M0 with that f (C_M0 the tabulated one: the
+    frame starts at 10 deg, far from zero lift)."""
     M = frames()[frame][0]
     a, cl = load(frame, "cl")
     ad, cd = load(frame, "cd")
-    up, upd = np.gradient(a) >= 0.0, np.gradient(ad) >= 0.0
+    am, cm = load(frame, "cm")
+    up, upd, upm = np.gradient(a) >= 0.0, np.gradient(ad) >= 0.0, np.gradient(am) >= 0.0
     x = np.radians(a[up])
     cd_at = np.interp(a[up], ad[upd], cd[upd])
-    cn = cl[up] * np.cos(x) + (cd_at - make_bl_table()[0, COL_CD0]) * np.sin(x)
+    cm_at = np.interp(a[up], am[upm], cm[upm])
+    base = make_bl_table()[0]
+    cn = cl[up] * np.cos(x) + (cd_at - base[COL_CD0]) * np.sin(x)
     sel = a[up] <= 25.0
-    f = separation_points(x[sel], cn[sel], C_NA0_NACA0012 / math.sqrt(1.0 - M * M))
-    return (M, *fit_separation(x[sel], f))
+    c_na = C_NA0_NACA0012 / math.sqrt(1.0 - M * M)
+    f = separation_points(x[sel], cn[sel], c_na)
+    a1, s1, s2 = fit_separation(x[sel], f)
+    fm = np.where(x[sel] <= a1, 1.0 - 0.3 * np.exp((x[sel] - a1) / s1), 0.04 + 0.66 * np.exp((a1 - x[sel]) / s2))
+    K, _ = fit_moment(x[sel], fm, c_na, cm_at[sel] - base[COL_CM0])
+    return dict(M=M, alpha1=a1, S1=s1, S2=s2, K=K, cm0=float(base[COL_CM0]))
 
 
-def _with_separation(t, i, alpha1, S1, S2):
-    """Row i of t with the static separation constants replaced and C_N1 the steady C_N at alpha1 (f = 0.7)."""
-    t[i, COL_ALPHA1], t[i, COL_S1], t[i, COL_S2] = alpha1, S1, S2
+def _with_separation(t, i, fit, moment=False):
+    """Row i of t with the static separation constants of fit (alpha1, S1, S2) and C_N1 the steady C_N at alpha1
+    (f = 0.7); moment: also K0, K1, K2 and C_M0 of the same fit (the moment model consistent with the new f)."""
+    t[i, COL_ALPHA1], t[i, COL_S1], t[i, COL_S2] = fit["alpha1"], fit["S1"], fit["S2"]
     M = t[i, COL_MACH]
-    t[i, COL_CN1] = t[i, COL_CNA0] / math.sqrt(1.0 - M * M) * 0.25 * (1.0 + math.sqrt(0.7)) ** 2 * alpha1
+    t[i, COL_CN1] = t[i, COL_CNA0] / math.sqrt(1.0 - M * M) * 0.25 * (1.0 + math.sqrt(0.7)) ** 2 * fit["alpha1"]
+    if moment:
+        t[i, [COL_K0, COL_K1, COL_K2]] = fit["K"]
+        t[i, COL_CM0] = fit["cm0"]
+
+
+def _with_rows(rows):
+    """The tabulated table with rows {M: (fit, moment)} in place of (or added to) those at M <= 0.3; rows added
+    between tabulated ones start as the tabulated constants linear in Mach."""
+    base = make_bl_table()
+    keep = [r for r in base if r[COL_MACH] > 0.3 or r[COL_MACH] in rows]
+    t = [np.interp(M, base[:, COL_MACH], base[:, c]) for M in rows for c in range(base.shape[1])]
+    t = np.reshape(t, (len(rows), base.shape[1]))
+    t = np.vstack([t, [r for r in keep if r[COL_MACH] > 0.3]])
+    for i, (M, (fit, moment)) in enumerate(rows.items()):
+        t[i, COL_MACH] = M
+        _with_separation(t, i, fit, moment)
+    return np.ascontiguousarray(t)
+
+
+RE_PER_MACH = 340.3 * 0.61 / 1.46e-5
+"""TM-84245's Reynolds number per unit Mach: a c / nu with the 0.61 m chord, sea-level air (1.42e7: 4.3e6 at M = 0.3,
+2.6e6 at the M = 0.18 frames)."""
+
+
+def _re_interpolated(lo, hi, re_lo, re_hi, Re):
+    """The static fits lo (at Re = re_lo) and hi (re_hi) linear in Re at Re (alpha1, S1, S2, K, C_M0)."""
+    w = (Re - re_lo) / (re_hi - re_lo)
+    out = {k: (1 - w) * lo[k] + w * hi[k] for k in ("alpha1", "S1", "S2", "cm0")}
+    out["K"] = tuple((1 - w) * a + w * b for a, b in zip(lo["K"], hi["K"]))
+    return out
+
+
+def _scaled(t, col, factor):
+    t = t.copy()
+    t[t[:, COL_MACH] <= 0.3, col] *= factor
+    return t
 
 
 def static_constant_sets():
-    """{label: constants}: the tabulated set, and the static separation constants (alpha1, S1, S2, C_N1) at
-    M <= 0.3 taken from static data instead (the UnsteadyAero practice: constants from the static polar)."""
-    sk = bl_fit_report(load_airfoil("naca0012_re5e6"))[0]
-    sk = (sk["alpha1"], sk["S1"], sk["S2"])
-    a = make_bl_table()
-    for i, M in enumerate(MACH_POINTS):
-        if M <= 0.3:
-            _with_separation(a, i, *sk)
-    M2, *fr = frame_separation_fit()
-    base = make_bl_table()
-    row = base[0] + (base[1] - base[0]) * (M2 / MACH_POINTS[1])  # a row at M2, linear between M = 0 and 0.3
-    b = np.ascontiguousarray(np.vstack([base[:1], row[None], base[1:]]))
-    b[1, COL_MACH] = M2
-    for i in (0, 1):
-        _with_separation(b, i, *fr)
-    _with_separation(b, 2, *sk)
-    return {"tabulated (Leishman & Crouse 1989; today)": make_bl_table(),
-            "M <= 0.3 from the Sheldahl-Klimas static table, Re = 5e6": a,
-            f"M <= {M2:.2f} from TM-84245 frame {STATIC_FRAME} (static), M = 0.3 Sheldahl-Klimas": b}, fr, sk
+    """{label: constants}: the tabulated set, and the static constants at M <= 0.3 taken from static data instead
+    (the UnsteadyAero practice: constants from the static polar at the run's Mach and Reynolds number), with and
+    without the moment constants of the same fit; then the lags T_f, T_p halved and doubled (sensitivity)."""
+    sk5 = bl_fit_report(load_airfoil("naca0012_re5e6"))[0]
+    sk2 = bl_fit_report(load_airfoil("naca0012_re2e6"))[0]
+    fr = frame_separation_fit()
+    m2 = 2e6 / RE_PER_MACH
+    sk_re = _re_interpolated(sk2, sk5, 2e6, 5e6, 0.3 * RE_PER_MACH)
+    sets = {
+        "A tabulated (Leishman & Crouse 1989; default)": make_bl_table(),
+        "B Sheldahl-Klimas Re = 5e6: f": _with_rows({0.0: (sk5, False), 0.3: (sk5, False)}),
+        "C Sheldahl-Klimas Re = 5e6: f and moment": _with_rows({0.0: (sk5, True), 0.3: (sk5, True)}),
+        "D Sheldahl-Klimas Re = 2e6: f and moment": _with_rows({0.0: (sk2, True), 0.3: (sk2, True)}),
+        f"E Sheldahl-Klimas at the tunnel's Re (2e6 to M = {m2:.2f}, linear in Re to M = 0.3): f and moment":
+            _with_rows({0.0: (sk2, True), m2: (sk2, True), 0.3: (sk_re, True)}),
+        f"F frame {STATIC_FRAME} to M = {fr['M']:.2f}, Sheldahl-Klimas 5e6 at 0.3: f":
+            _with_rows({0.0: (fr, False), fr["M"]: (fr, False), 0.3: (sk5, False)}),
+        f"G frame {STATIC_FRAME} to M = {fr['M']:.2f}, Sheldahl-Klimas 5e6 at 0.3: f and moment":
+            _with_rows({0.0: (fr, True), fr["M"]: (fr, True), 0.3: (sk5, True)}),
+    }
+    sets[f"H frame {STATIC_FRAME} at every M <= 0.3: f and moment"] = _with_rows(
+        {0.0: (fr, True), fr["M"]: (fr, True), 0.3: (fr, True)})
+    g = sets[list(sets)[-2]]
+    for col, name in ((COL_TF, "T_f"), (COL_TP, "T_p")):
+        for factor in (0.5, 2.0):
+            sets[f"G with {name} x {factor:g} at M <= 0.3 (sensitivity, not literature)"] = _scaled(g, col, factor)
+    return sets, fr, sk5, sk2
+
+
+VORTEX_FRAMES = (9217, 14208, 14220, 10022)
 
 
 def static_constants_table():
-    """Markdown: the group means (dynamic stall) with each set of static separation constants."""
-    sets, fr, sk = static_constant_sets()
-    d = [f"{math.degrees(v):.2f}" for v in fr] + [f"{math.degrees(v):.2f}" for v in sk]
-    rows = [f"Fitted (alpha1, S1, S2, deg): frame {STATIC_FRAME} {d[0]}, {d[1]}, {d[2]}; Sheldahl-Klimas Re = 5e6 "
-            f"{d[3]}, {d[4]}, {d[5]}", "",
-            "| static separation constants | deep C_L / C_D / C_M | quasi-static C_L | attached C_L / C_D / C_M |",
-            "|---|---|---|---|"]
+    """Markdown: every target measure (dynamic stall) with each set of static constants."""
+    sets, fr, sk5, sk2 = static_constant_sets()
+    deg = lambda d: ", ".join(f"{math.degrees(d[k]):.2f}" for k in ("alpha1", "S1", "S2"))  # noqa: E731
+    kk = lambda d: ", ".join(f"{v:.4f}" for v in d["K"])  # noqa: E731
+    rows = [f"Fitted (alpha1, S1, S2 deg; K0, K1, K2): frame {STATIC_FRAME} {deg(fr)}; {kk(fr)}. Sheldahl-Klimas "
+            f"Re = 5e6 {deg(sk5)}; {kk(sk5)}, C_M0 {sk5['cm0']:.4f}. Re = 2e6 {deg(sk2)}; {kk(sk2)}, C_M0 "
+            f"{sk2['cm0']:.4f}. Tabulated (M = 0.3): 15.25, 3.00, 2.30; 0.0025, -0.1350, 0.0400, C_M0 -0.0037.", "",
+            "| constants at M <= 0.3 | deep C_L / C_D / C_M (<= 0.30 / 0.18 / 0.08) | vortex C_L max, at alpha "
+            "(near 2, 20-24 deg) | moment stall C_M min (-0.3..-0.4) | quasi-static C_L (<= 0.15): mean (9110, "
+            "9221, 10113) | attached C_L / C_D / C_M (four-state 0.137 / 0.050 / 0.028) | all met |",
+            "|---|---|---|---|---|---|---|"]
+    four = {f: errors(f) for f in GROUPS["attached (light stall at the top)"]}
     for label, cons in sets.items():
         e = {f: errors(f, dynamic_stall=True, constants=cons) for g in GROUPS.values() for f in g}
         mean = {g: [np.mean([e[f][q][0] for f in GROUPS[g]]) for q in QUANTITIES] for g in GROUPS}
         dp, qs, at = mean["deep dynamic stall"], mean["quasi-static stall"], mean["attached (light stall at the top)"]
-        rows.append(f"| {label} | {dp[0]:.3f} / {dp[1]:.3f} / {dp[2]:.3f} | {qs[0]:.3f} | "
-                    f"{at[0]:.3f} / {at[1]:.3f} / {at[2]:.3f} |")
+        pk = [peaks(f, constants=cons) for f in VORTEX_FRAMES]
+        clm, am, cmm = [p[0] for p in pk], [p[1] for p in pk], [p[2] for p in pk]
+        no_worse = all(e[f]["cl"][0] <= four[f]["cl"][0] and e[f]["cd"][0] <= four[f]["cd"][0]
+                       and e[f]["cm"][0] <= four[f]["cm"][0] + 0.002 for f in four)
+        met = (dp[0] <= 0.30 and dp[1] <= 0.18 and dp[2] <= 0.08 and qs[0] <= 0.15 and no_worse
+               and 1.8 <= min(clm) and max(clm) <= 2.1 and 18.5 <= min(am) and max(am) <= 24.0
+               and -0.40 <= min(cmm) and max(cmm) <= -0.28)  # the bounds of tests/aero/test_aero_dynamic_stall.py
+        qf = ", ".join(f"{e[f]['cl'][0]:.3f}" for f in GROUPS["quasi-static stall"])
+        rows.append(f"| {label} | {dp[0]:.3f} / {dp[1]:.3f} / {dp[2]:.3f} | {min(clm):.2f}-{max(clm):.2f} at "
+                    f"{min(am):.1f}-{max(am):.1f} | {max(cmm):.2f} .. {min(cmm):.2f} | {qs[0]:.3f} ({qf}) | "
+                    f"{at[0]:.3f} / {at[1]:.3f} / {at[2]:.3f} | {'yes' if met else 'no'} |")
     return "\n".join(rows)
 
 
@@ -204,6 +276,33 @@ def loop_figure(plt, frame, title):
     return path
 
 
+def static_constants_figure(plt, labels=("A ", "C ", "G ")):
+    """C_L of the three quasi-static frames with the tabulated constants and two sets from static data."""
+    sets = static_constant_sets()[0]
+    chosen = [next(k for k in sets if k.startswith(p)) for p in labels]
+    fig, axs = plt.subplots(1, 3, figsize=(15, 4.5))
+    for ax, f in zip(axs, GROUPS["quasi-static stall"]):
+        M, k, mean, amp = frames()[f]
+        a, v = load(f, "cl")
+        ax.plot(a, v, "k.-", ms=3, lw=0.8, label="NASA TM-84245 (measured)")
+        for label, style in zip(chosen, ("b-", "g--", "r-")):
+            m, h, sl = simulate(f, **DS, constants=sets[label])
+            rms = errors(f, **DS, constants=sets[label])["cl"][0]
+            ax.plot(np.degrees(h.alpha[sl]), h.C_L[sl], style, lw=1.1, label=f"{label} (RMS {rms:.3f})")
+        ax.set_title(f"frame {f}: M = {M}, k = {k}, {mean:g} +- {amp:g} deg", fontsize=9)
+        ax.set_xlabel(r"$\alpha$ (deg)")
+        ax.set_ylabel("$C_L$")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=6, loc="lower right")
+    fig.suptitle("Quasi-static stall, dynamic-stall model with the static constants at M <= 0.3 from: the "
+                 "literature (A), Sheldahl-Klimas (C), TM-84245's static frame 12300 (G)", fontsize=10)
+    fig.tight_layout()
+    path = FIG / "aero_dynamic_stall_static_constants.png"
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return path
+
+
 def all_frames_figure(plt):
     fig, axs = plt.subplots(3, 5, figsize=(18, 10))
     for ax, (f, (M, k, mean, amp)) in zip(axs.flat, frames().items()):
@@ -255,7 +354,7 @@ def main(argv=None):
     print(frame_table())
     print("\ntotal attached normal force against Theodorsen, M = 0.05 (model / Theodorsen - 1)\n")
     print(theodorsen_table())
-    print("\nstatic separation constants from static data (group means, dynamic stall)\n")
+    print("\nstatic constants from static data (dynamic stall; group means and peaks)\n")
     print(static_constants_table())
     if not a.no_figures:
         import matplotlib
@@ -266,7 +365,7 @@ def main(argv=None):
         FIG.mkdir(parents=True, exist_ok=True)
         paths = [loop_figure(plt, 9217, "Deep dynamic stall"), loop_figure(plt, 8214, "Deep dynamic stall, M = 0.1"),
                  loop_figure(plt, 10022, "Light dynamic stall"), loop_figure(plt, 9221, "Quasi-static stall"),
-                 all_frames_figure(plt), theodorsen_figure(plt)]
+                 all_frames_figure(plt), theodorsen_figure(plt), static_constants_figure(plt)]
         for path in paths:
             print("wrote", path.relative_to(ROOT))
 

@@ -88,7 +88,7 @@ from .tables import AirfoilTable, TableError, load_c81, load_csv, packaged_table
 __all__ = [
     "Airfoil", "AirfoilTableError", "PACKAGED_AIRFOILS", "packaged_airfoil_path", "load_airfoil", "check_airfoil",
     "is_packaged_naca0012", "fit_bl_constants", "bl_fit_report", "airfoil_model", "lift_slope",
-    "separation_points", "fit_separation",
+    "separation_points", "fit_separation", "fit_moment",
 ]
 
 Airfoil = namedtuple("Airfoil", ["bl", "alpha", "mach", "cl", "cd", "cm"])
@@ -297,6 +297,20 @@ def fit_separation(x, f, hi=SEPARATION_RANGE[1]):
     return a1, s1, s2
 
 
+def fit_moment(x, f_m, c_na, dcm):
+    """((K0, K1, K2) or None, condition number): the moment constants of docstring item 4 fitted by linear least
+    squares to dcm = cm - C_M0 at x = alpha - alpha0 (rad), separation points f_m and lift slope c_na (/rad);
+    None when the column-normalised matrix is ill-conditioned (condition number > K_CONDITION_LIMIT)."""
+    f_m = np.asarray(f_m, float)
+    cnf = c_na * _kirchhoff(f_m) * np.asarray(x, float)
+    A = np.column_stack([cnf, (1.0 - f_m) * cnf, np.sin(math.pi * f_m * f_m) * cnf])
+    norms = np.linalg.norm(A, axis=0)
+    cond = float(np.linalg.cond(A / norms)) if np.all(norms > 0.0) else math.inf
+    if cond > K_CONDITION_LIMIT:
+        return None, cond
+    return tuple(float(v) for v in np.linalg.lstsq(A, np.asarray(dcm, float), rcond=None)[0]), cond
+
+
 def _separation_fit(table: AirfoilTable, m: int, slope: float, a0: float, cd0: float):
     """(alpha1, S1, S2, selection, f_m, C_N RMS misfit) of Mach row m (docstring item 2)."""
     a, cl, cd = table.alpha, table.cl[m], table.cd[m]
@@ -337,15 +351,11 @@ def _fit_row(table: AirfoilTable, m: int):
     cd0 = float(np.interp(a0, a, table.cd[m]))
     cm0 = float(np.interp(a0, a, table.cm[m]))
     a1, s1, s2, sel, fm, cn_rms = _separation_fit(table, m, slope, a0, cd0)
-    x = a[sel] - a0
-    cnf = slope * _kirchhoff(fm) * x
-    A = np.column_stack([cnf, (1.0 - fm) * cnf, np.sin(math.pi * fm * fm) * cnf])
-    norms = np.linalg.norm(A, axis=0)
-    cond = float(np.linalg.cond(A / norms)) if np.all(norms > 0.0) else math.inf
+    K, cond = fit_moment(a[sel] - a0, fm, slope, table.cm[m, sel] - cm0)
     row = tabulated_row(M)
-    k_fitted = cond <= K_CONDITION_LIMIT
+    k_fitted = K is not None
     if k_fitted:
-        row[[COL_K0, COL_K1, COL_K2]] = np.linalg.lstsq(A, table.cm[m, sel] - cm0, rcond=None)[0]
+        row[[COL_K0, COL_K1, COL_K2]] = K
     beta = math.sqrt(1.0 - min(M, _M_MAX) ** 2)
     row[COL_MACH] = M
     row[COL_CNA0] = slope * beta
