@@ -111,7 +111,7 @@ def frame_separation_fit(frame=STATIC_FRAME):
     a1, s1, s2 = fit_separation(x[sel], f)
     fm = np.where(x[sel] <= a1, 1.0 - 0.3 * np.exp((x[sel] - a1) / s1), 0.04 + 0.66 * np.exp((a1 - x[sel]) / s2))
     K, _ = fit_moment(x[sel], fm, c_na, cm_at[sel] - base[COL_CM0])
-    return dict(M=M, alpha1=a1, S1=s1, S2=s2, K=K, cm0=float(base[COL_CM0]))
+    return dict(M=M, alpha1=a1, S1=s1, S2=s2, K=K, cm0=float(base[COL_CM0]), cn_max=float(np.max(cn[sel])))
 
 
 def _with_separation(t, i, fit, moment=False):
@@ -152,6 +152,25 @@ def _re_interpolated(lo, hi, re_lo, re_hi, Re):
     return out
 
 
+def static_cn_max(table, hi=25.0):
+    """The largest static normal force cl cos a + cd sin a of a table's first Mach row between 0 and hi deg."""
+    a = table.alpha
+    sel = (a > 0.0) & (a <= math.radians(hi))
+    return float(np.max(table.cl[0, sel] * np.cos(a[sel]) + table.cd[0, sel] * np.sin(a[sel])))
+
+
+def _cn1_static_max(t, cn_incompressible, cn_frame, m_frame):
+    """t with C_N1 the static stall's normal force (Leishman & Beddoes 1989: the critical C_N' is the static
+    C_N at stall): cn_frame in the rows up to m_frame, cn_incompressible / beta in the other rows M <= 0.3."""
+    t = t.copy()
+    for i, M in enumerate(t[:, COL_MACH]):
+        if M <= m_frame + 1e-12:
+            t[i, COL_CN1] = cn_frame
+        elif M <= 0.3:
+            t[i, COL_CN1] = cn_incompressible / math.sqrt(1.0 - M * M)
+    return t
+
+
 def _scaled(t, col, factor):
     t = t.copy()
     t[t[:, COL_MACH] <= 0.3, col] *= factor
@@ -182,6 +201,8 @@ def static_constant_sets():
     sets[f"H frame {STATIC_FRAME} at every M <= 0.3: f and moment"] = _with_rows(
         {0.0: (fr, True), fr["M"]: (fr, True), 0.3: (fr, True)})
     g = sets[list(sets)[-2]]
+    sets["G with C_N1 the static polar's C_N maximum (frame 12300; Sheldahl-Klimas / beta at 0.3)"] = _cn1_static_max(
+        g, static_cn_max(load_airfoil("naca0012_re5e6")), fr["cn_max"], fr["M"])
     for col, name in ((COL_TF, "T_f"), (COL_TP, "T_p")):
         for factor in (0.5, 2.0):
             sets[f"G with {name} x {factor:g} at M <= 0.3 (sensitivity, not literature)"] = _scaled(g, col, factor)

@@ -11,7 +11,10 @@ from tiltwing.aero import (
     check_airfoil, fit_bl_constants, lift_slope, load_airfoil, make_bl_table, naca0012, run_section, write_c81,
 )
 from tiltwing.aero import bl_constants as blc
-from tiltwing.aero.airfoil import is_packaged_naca0012, packaged_airfoil_path
+from aero_testutil import TM84245, tm84245_index
+from tiltwing.aero.airfoil import (
+    fit_moment, fit_separation, is_packaged_naca0012, packaged_airfoil_path, separation_points,
+)
 
 D = math.pi / 180
 A_SOUND = 340.3
@@ -279,3 +282,37 @@ def test_every_mach_row_is_fitted_and_named(table):
     cd[1, 100] = -1e-3
     with pytest.raises(AirfoilTableError, match=r"Mach row 2 \(M = 0.5\)"):
         fit_bl_constants(AirfoilTable("two", table.alpha, [0.3, 0.5], cl, cd, np.vstack([table.cm[0]] * 2)))
+
+
+def _upstroke(frame, q):
+    d = np.loadtxt(TM84245 / f"frame_{frame}_{q}_vs_alpha.csv", delimiter=",", comments="#", skiprows=4)
+    up = np.gradient(d[:, 0]) >= 0.0
+    return d[up, 0], d[up, 1]
+
+
+def test_separation_and_moment_fits_on_a_measured_static_polar():
+    # TM-84245 frame 12300 (k = 0.001, M = 0.204) is a static polar at 10-30 deg: fit_separation to its normal
+    # force, then fit_moment to its measured C_M with that f (docs/validation.md section 3).  The centre-of-
+    # pressure form with the fitted K follows the measured moment to 0.0097 RMS over 10-25 deg (digitising
+    # scatter about 0.005), where the tabulated K with the same f miss by 0.026 and C_M = C_M0 by 0.067
+    a, cl = _upstroke(12300, "cl")
+    ad, cd = _upstroke(12300, "cd")
+    am, cm = _upstroke(12300, "cm")
+    a, cl = a[a <= 25.0], cl[a <= 25.0]
+    x = np.radians(a)
+    M = tm84245_index()[12300][0]
+    c_na = blc.C_NA0_NACA0012 / math.sqrt(1.0 - M * M)
+    f = separation_points(x, cl * np.cos(x) + (np.interp(a, ad, cd) - blc.CD0_NACA0012) * np.sin(x), c_na)
+    a1, s1, s2 = fit_separation(x, f)
+    assert 16.0 <= math.degrees(a1) <= 17.0   # the frame's lift peaks at 16.1 deg (1.57)
+    fm = np.where(x <= a1, 1.0 - 0.3 * np.exp((x - a1) / s1), 0.04 + 0.66 * np.exp((a1 - x) / s2))
+    dcm = np.interp(a, am, cm) - blc.CM0_NACA0012
+    K, cond = fit_moment(x, fm, c_na, dcm)
+    assert cond < 100.0 and K[1] < 0.0   # the centre of pressure moves aft as the flow separates
+    cnf = c_na * 0.25 * (1.0 + np.sqrt(fm)) ** 2 * x
+
+    def rms(k):
+        return float(np.sqrt(np.mean(((k[0] + k[1] * (1.0 - fm) + k[2] * np.sin(math.pi * fm * fm)) * cnf - dcm) ** 2)))
+
+    tabulated = blc.bl_table[1, [blc.COL_K0, blc.COL_K1, blc.COL_K2]]
+    assert rms(K) <= 0.012 and rms(K) < 0.5 * rms(tabulated) and rms(tabulated) < float(np.sqrt(np.mean(dcm ** 2)))

@@ -5,7 +5,8 @@ Error measure of docs/validation.md (scripts/validation_dynamic_stall.py prints 
 data at the measured points, the model at the same phase of its last of 5 cycles, RMS over the loop.  Bounds are
 the measured values plus about 0.005-0.01 (digitising scatter is 0.01-0.02 in C_L): they hold the model where
 it is, and the issue's targets where it reaches them (deep stall C_L 0.30, C_D 0.18, C_M 0.08; the quasi-static
-0.15 is missed by 0.05: docs/validation.md section 3 says why).
+0.15 is missed by 0.05: docs/validation.md section 3 says why, with a table of the static-data constant sets
+tried, none of which meets it with the others).
 """
 
 import functools
