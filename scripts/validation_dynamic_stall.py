@@ -135,7 +135,8 @@ def _with_rows(rows):
     t = np.vstack([t, [r for r in keep if r[COL_MACH] > 0.3]])
     for i, (M, (fit, moment)) in enumerate(rows.items()):
         t[i, COL_MACH] = M
-        _with_separation(t, i, fit, moment)
+        if fit is not None:  # None: the tabulated constants at M
+            _with_separation(t, i, fit, moment)
     return np.ascontiguousarray(t)
 
 
@@ -200,7 +201,9 @@ def static_constant_sets():
     }
     sets[f"H frame {STATIC_FRAME} at every M <= 0.3: f and moment"] = _with_rows(
         {0.0: (fr, True), fr["M"]: (fr, True), 0.3: (fr, True)})
-    g = sets[list(sets)[-2]]
+    sets["I tabulated at M = 0, Sheldahl-Klimas 5e6 at M = 0.3 only (the tunnel's Re there): f and moment"] = \
+        _with_rows({0.0: (None, False), 0.3: (sk5, True)})
+    g = sets[list(sets)[-3]]
     sets["G with C_N1 the static polar's C_N maximum (frame 12300; Sheldahl-Klimas / beta at 0.3)"] = _cn1_static_max(
         g, static_cn_max(load_airfoil("naca0012_re5e6")), fr["cn_max"], fr["M"])
     for col, name in ((COL_TF, "T_f"), (COL_TP, "T_p")):
