@@ -7,7 +7,7 @@ namedtuple of ints and int arrays, the compiled face of the layout), Python read
 
 State vector (blocks in this order, offsets from the declared sizes):
 
-    y = [ q (n_q) | qdot (n_q) | aero (n_b n_p 8) | inflow (n_r x (1 or 3)) | control (2) ]
+    y = [ q (n_q) | qdot (n_q) | aero (n_b n_p 8) | inflow (n_r x (1 or 3)) | control (2) | wing_aero ((1 + n_r) x 8) ]
 
     q, qdot   joint coordinates and rates, in the tree's body order (names: x, z, delta, psi, beta_k,
               theta_k, zeta_k; with several rotors psi_r, beta_r_k, ..., multibody/tiltwing_tree.rotor_name);
@@ -19,6 +19,9 @@ State vector (blocks in this order, offsets from the declared sizes):
     inflow    per rotor r at inflow + r n_inflow: uniform induced velocity v0 (m/s; inflow/pitt_peters.py), or
               the three Pitt-Peters states v0, v1c, v1s (m/s, shaft axes; inflow/three_state.py)
     control   speed command U_c (m/s) and its rate U_c_dot (m/s^2) (control/command_filter.py)
+    wing_aero section states of the wing's parts (free, then the part immersed in rotor r's slipstream),
+              N_SECTION_STATES each (the count aero/wing.py declares, wing_aero_states(n_r)); 0 unless
+              wing.dynamic_stall is on
 
 Plant inputs u (INPUTS): the accelerations of the driving constraints, rad/s^2 --
 ``collective`` drives every blade's pitch theta_k, ``tilt`` the wing tilt delta, ``rotor`` every rotor's azimuth
@@ -43,6 +46,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .aero.section import N_SECTION_STATES
+from .aero.wing import wing_aero_states, wing_parts
 from .multibody.tiltwing_tree import rotor_name
 
 BLOCK_DOC = {
@@ -54,6 +58,9 @@ BLOCK_DOC = {
     "inflow": ("per rotor, rotor by rotor: uniform induced velocity v0, positive along -n (the hover downwash); "
                "with the three-state model then v1c, v1s (shaft axes: v = v0 + (r/R)(v1c cos psi + v1s sin psi))", "m/s"),
     "control": ("speed command U_c, then its rate U_c_dot", "m/s, m/s^2"),
+    "wing_aero": ("section states of the wing's parts, part-major: the free part, then the part in each "
+                  "rotor's slipstream, the same 8 states as a blade section's (held at 0 unless wing.dynamic_stall is "
+                  "on)", "see aerodynamics.md"),
 }
 
 INPUTS = ("collective", "tilt", "rotor", "cyclic_c", "cyclic_s", "collective_diff")
@@ -108,7 +115,7 @@ Addresses = namedtuple(
      "x", "z", "tilt", "azimuth", "flap", "pitch", "lag",  # coordinates (azimuth: rotor 0's; flap, pitch, lag:
      #                                                       (n_b,) int64, every rotor's blades)
      "drive", "driven",  # (n_q,) int64: input per coordinate (DRIVE_*); 1 where driven or clamped
-     "q", "qdot", "aero", "inflow", "control", "n_y",  # state block offsets and size
+     "q", "qdot", "aero", "inflow", "control", "wing_aero", "n_y",  # state block offsets and size
      "n_inflow",  # inflow states per rotor: 1 (uniform) or 3 (three-state Pitt-Peters)
      "hubs", "azimuths", "rotor_blade",  # (n_r,) hub bodies and azimuths; (n_r + 1,) first blade of each rotor
      "rotor_out"],  # offset of the per-rotor outputs in Work.diag
@@ -143,7 +150,8 @@ class Layout:
         bodies, coordinates = tuple(bodies), tuple(coordinates)
         nq = len(coordinates)
         sizes = dict(q=nq, qdot=nq, aero=AERO_STATES_PER_POINT * n_blades * n_points,
-                     inflow=n_inflow * len(rotor_blades), control=CONTROL_STATES)
+                     inflow=n_inflow * len(rotor_blades), control=CONTROL_STATES,
+                     wing_aero=wing_aero_states(len(rotor_blades)))
         blocks, start = {}, 0
         for name, n in sizes.items():
             blocks[name] = slice(start, start + n)
@@ -221,7 +229,8 @@ class Layout:
             pitch=self.blade_coordinates("theta"), lag=self.blade_coordinates("zeta"),
             drive=drive, driven=(drive != DRIVE_FREE).astype(np.int64),
             q=b["q"].start, qdot=b["qdot"].start, aero=b["aero"].start, inflow=b["inflow"].start,
-            control=b["control"].start, n_y=n_y, n_inflow=self.n_inflow, hubs=hubs, azimuths=azimuths,
+            control=b["control"].start, wing_aero=b["wing_aero"].start, n_y=n_y, n_inflow=self.n_inflow,
+            hubs=hubs, azimuths=azimuths,
             rotor_blade=np.concatenate([[0], np.cumsum(self.rotor_blades)]).astype(np.int64),
             rotor_out=N_OUT + self.n_blades)
 
@@ -237,7 +246,16 @@ class Layout:
             if self.n_inflow == 3:
                 names += [f"induced velocity cosine harmonic v1c{of}", f"induced velocity sine harmonic v1s{of}"]
         names += ["speed command U_c", "speed command rate U_c_dot"]
+        parts = ["free"] + (["immersed"] if self.n_rotors == 1 else
+                            [f"rotor {r}'s immersed" for r in range(self.n_rotors)])
+        for p in parts:
+            names += [f"wing aero state {s} of the {p} part" for s in range(N_SECTION_STATES)]
         return names
+
+    def wing_aero_states(self, y: np.ndarray) -> np.ndarray:
+        """The wing_aero block of y (..., n_y) as (..., 1 + n_r parts, N_SECTION_STATES), a view."""
+        a = y[..., self.blocks["wing_aero"]]
+        return a.reshape(a.shape[:-1] + (wing_parts(self.n_rotors), N_SECTION_STATES))
 
     def output_names(self) -> list[str]:
         return (list(OUTPUTS) + [f"pitch_link_moment[{k}]" for k in range(self.n_blades)]

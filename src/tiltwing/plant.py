@@ -3,7 +3,7 @@
     plant_loads(m, w, y)            kinematics, rotor, airframe, structure, generalized forces, inflow rate
     plant_accelerations(m, w, y, u) the driven solve with u, qdot and qddot into w.ydot, the drive outputs
 
-Together they are dx/dt = f(t, x, u) of the plant's states x = (q, qdot, aero, inflow) (layout.py), u the
+Together they are dx/dt = f(t, x, u) of the plant's states x = (q, qdot, aero, inflow, wing_aero) (layout.py), u the
 accelerations of the driving constraints (rad/s^2). The plant outputs (thrust, wing and fuselage loads, the
 Lagrange multipliers, ...) are written into w.diag at their OUT address; the controller reads them there.
 Each stage below is one step of the evaluation; every stage is a short compiled function:
@@ -17,8 +17,9 @@ Each stage below is one step of the evaluation; every stage is a short compiled 
     V_ip = |v_hub - V_ax n| (v_hub relative to the air) and the azimuth of its downstream direction;
  3. airframe: wing at its aerodynamic centre (aero/wing.py) with chord c = wing +z, normal n = wing -x, in two
     parts when the slipstream is on: the immersed fraction f of the span (aero/slipstream.py) in the flight's
-    wind plus the slipstream velocity -v_s n, the rest in the flight's wind; the fuselage flat plate
-    (aero/fuselage.py) at its CM;
+    wind plus the slipstream velocity -v_s n, the rest in the flight's wind; each part the static table, or with
+    wing.dynamic_stall an unsteady section (aero/wing.py wing_section_loads) with its states in the wing_aero
+    block and the nose-up pitch rate -d(delta)/dt; the fuselage flat plate (aero/fuselage.py) at its CM;
  4. structure: lag dampers and springs, flap stops, landing gear (structure.py), as joint forces;
  5. generalized forces Lhat with gravity (multibody/kernels.py) and the inflow rates (inflow/pitt_peters.py,
     uniform; inflow/three_state.py, forced by T, M_c, L_s);
@@ -38,7 +39,8 @@ from numba import njit
 from .aero.blade_element import BladeAir, BladeKinematics, BladeLoads, blade_element_loads
 from .aero.fuselage import fuselage_drag
 from .aero.slipstream import immersed_fraction, slipstream_velocity
-from .aero.wing import wing_loads
+from .aero.section import N_SECTION_STATES
+from .aero.wing import wing_loads, wing_section_loads
 from .control.collective import advance_ratio, thrust_coefficient
 from .inflow.pitt_peters import inflow_rate
 from .inflow.three_state import three_state_rate
@@ -62,11 +64,13 @@ tracking law (rad/s; 0: no cyclic, every blade follows the collective alone, the
 the sections of a clockwise rotor's blades (its blade frame has e1 = -r: the radial positions negated). Every
 rotor has the same blade design."""
 Wing = namedtuple("Wing", ["ac", "area", "chord", "airfoil", "slipstream", "span", "rotor_station",
-                           "slip_distance", "slip_lever"])
+                           "slip_distance", "slip_lever", "dynamic_stall", "section_options"])
 """aerodynamic centre from the pivot in the wing frame (3,) (m), area (m^2), chord (m), aero.Airfoil; the
 slipstream on the wing (bool), span (m), spanwise station of each rotor (n_r,) (m), distance along the shaft
 from the disk to the aerodynamic centre (m), spanwise offset (n_r,) of each rotor's hub from the aerodynamic
-centre (wing y, m): where its immersed part's force acts."""
+centre (wing y, m): where its immersed part's force acts; dynamic_stall (bool: each part an unsteady section
+with its states in the wing_aero block, aero/wing.py ``wing_section_loads``; false: the static table, the
+paper's) and its aero.SectionOptions."""
 Fuselage = namedtuple("Fuselage", ["f_x", "f_z"])
 """flat-plate areas along X and Z (m^2)."""
 Structure = namedtuple("Structure", ["c_lag", "k_lag", "beta_droop", "beta_up", "k_stop", "c_stop"])
@@ -336,11 +340,31 @@ def slipstream_flow(m, w, r, W, W_slip):
 
 
 @njit(cache=True, _nrt=False)
-def wing_stage(m, w):
+def wing_part(m, w, y, part, W, pitch_rate, area, F, M):
+    """Loads F, M (world, about the aerodynamic centre) of one wing part of the given area in the flow W; with
+    m.wing.dynamic_stall its section states y[wing_aero + part block] and their rates into w.ydot, else the
+    static table and zero rates. Returns (alpha, V)."""
+    wg = m.wing
+    c_hat, n_hat = w.tmp[1], w.tmp[2]
+    k0 = m.addr.wing_aero + part * N_SECTION_STATES
+    x, xdot = y[k0:k0 + N_SECTION_STATES], w.ydot[k0:k0 + N_SECTION_STATES]
+    if wg.dynamic_stall:
+        alpha, V, _, _, _ = wing_section_loads(c_hat, n_hat, W, pitch_rate, m.air.rho, m.air.a_sound, area,
+                                               wg.chord, wg.airfoil, wg.section_options, x, xdot, F, M)
+        return alpha, V
+    for k in range(N_SECTION_STATES):
+        xdot[k] = 0.0
+    alpha, V, _, _ = wing_loads(c_hat, n_hat, W, m.air.rho, area, wg.chord, wg.airfoil, F, M)
+    return alpha, V
+
+
+@njit(cache=True, _nrt=False)
+def wing_stage(m, w, y):
     """Stage 3a: wing loads at the aerodynamic centre, the free part in the flight's wind and each rotor's
     immersed part in its slipstream (f = 0: the paper's wing), applied to the wing body, an immersed part's
     force at its rotor's spanwise station (Wing.slip_lever); lift, drag, alpha into diag (the slipstream's
-    alpha, speed and velocity: rotor 0's; the immersed fraction: the sum over the rotors)."""
+    alpha, speed and velocity: rotor 0's; the immersed fraction: the sum over the rotors); the wing's
+    section-state rates into w.ydot (part 0 free, part 1 + r rotor r's; zero unless wing.dynamic_stall)."""
     a, d, g = m.addr, w.tree_data, w.diag
     i = a.wing
     Rw = d.R[i]
@@ -351,6 +375,9 @@ def wing_stage(m, w):
     for c in range(3):
         c_hat[c] = Rw[c, 2]
         n_hat[c] = -Rw[c, 0]
+    # nose-up pitch rate omega . s, s = c x n = -(wing +y): minus the tilt rate (aero/wing.py)
+    om = d.omega[i]
+    pitch_rate = -(om[0] * Rw[0, 1] + om[1] * Rw[1, 1] + om[2] * Rw[2, 1])
     nr = len(a.hubs)
     f = 0.0
     for k in range(nr):
@@ -358,13 +385,13 @@ def wing_stage(m, w):
         w.slip[k, 0] = f_k
         w.slip[k, 1] = v_k
         f += f_k
-    S, ch, af, rho = m.wing.area, m.wing.chord, m.wing.airfoil, m.air.rho
-    alpha, _, _, _ = wing_loads(c_hat, n_hat, W, rho, S * (1.0 - f) if f > 0.0 else S, ch, af, Fw, Mw)
+    S = m.wing.area
+    alpha, _ = wing_part(m, w, y, 0, W, pitch_rate, S * (1.0 - f) if f > 0.0 else S, Fw, Mw)
     alpha_s, V_s = 0.0, 0.0
     for k in range(nr):
+        slipstream_flow(m, w, k, W, W_s)
         if w.slip[k, 0] > 0.0:
-            slipstream_flow(m, w, k, W, W_s)
-            al, V, _, _ = wing_loads(c_hat, n_hat, W_s, rho, S * w.slip[k, 0], ch, af, F_s, M_s)
+            al, V = wing_part(m, w, y, 1 + k, W_s, pitch_rate, S * w.slip[k, 0], F_s, M_s)
             if k == 0:
                 alpha_s, V_s = al, V
             lever = m.wing.slip_lever[k]
@@ -372,6 +399,8 @@ def wing_stage(m, w):
                 Fw[c] += F_s[c]
                 Mw[c] += M_s[c]
                 w.n_app[i, c] += lever * (Rw[(c + 1) % 3, 1] * F_s[(c + 2) % 3] - Rw[(c + 2) % 3, 1] * F_s[(c + 1) % 3])
+        else:  # no immersed part: its states decay with the flight's flow (zero area, no load)
+            wing_part(m, w, y, 1 + k, W, pitch_rate, 0.0, F_s, M_s)
     for c in range(3):
         w.f_app[i, c] += Fw[c]
     w.n_app[i, 0] += Mw[0] + r[1] * Fw[2] - r[2] * Fw[1]
@@ -448,8 +477,10 @@ def plant_loads(m, w, y):
                   OUT.fus_Fx, OUT.fus_Fz, OUT.wing_alpha_slip, OUT.wing_V_slip, OUT.wing_immersed,
                   OUT.slip_velocity):
             g[o] = 0.0
+        for k in range(a.wing_aero, a.n_y):  # the wing_aero block, the last of y
+            w.ydot[k] = 0.0
     else:
-        wing_stage(m, w)
+        wing_stage(m, w, y)
         fuselage_stage(m, w)
     structure_stage(m, w, y)
     mb.generalized_forces(m.tree, w.tree_data, w.f_app, w.n_app, m.air.gravity, w.q_joint)
@@ -578,6 +609,7 @@ def plant_derivatives(m, w, y, u):
     plant_accelerations(m, w, y, u)
 
 
-__all__ = ["Air", "Rotor", "Wing", "Fuselage", "Structure", "Gear", "kinematics", "rotor_loads", "wing_stage",
+__all__ = ["Air", "Rotor", "Wing", "Fuselage", "Structure", "Gear", "kinematics", "rotor_loads", "wing_part",
+           "wing_stage",
            "fuselage_stage", "structure_stage", "plant_loads", "inflow_rates", "plant_accelerations",
            "mean_pitch", "rotor_mean_pitch", "cyclic_pitch_drive", "differential_collective", "plant_derivatives"]
