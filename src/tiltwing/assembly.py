@@ -56,4 +56,4 @@ def rhs(m, w, t, y):
     plant_loads(m, w, y)
     controller_output(m, w, t, y, r)
     plant_accelerations(m, w, y, w.u)
-    controller_rates(m, w, y)
+    controller_rates(m, w, y, r)

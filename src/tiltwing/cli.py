@@ -580,7 +580,8 @@ def parser() -> argparse.ArgumentParser:
     f = sub.add_parser("fly", help="fly a scenario (default: the paper's flight on the reference aircraft)",
                        epilog=_epilog(), formatter_class=argparse.RawDescriptionHelpFormatter)
     f.add_argument("--aircraft", help="aircraft TOML file (default: the packaged reference aircraft)")
-    f.add_argument("--scenario", help="scenario TOML file (default: the paper's Table 1)")
+    f.add_argument("--scenario", help="scenario TOML file, or a packaged one by name: paper_flight (the "
+                   "default: the paper's Table 1), round_trip (take-off to landing, docs/mission.md)")
     f.add_argument("--out", default="out", help="output folder (default: out)")
     f.add_argument("--overwrite", action="store_true", help="replace an existing results file")
     f.add_argument("--csv", action="store_true", help="also write results.csv")

@@ -14,6 +14,7 @@ from .aero.airfoil import airfoil_model, lift_slope, load_airfoil
 from .aero.blade_element import RotorSections, gauss_points
 from .aero.section import SectionOptions
 from .assembly import Model
+from .config.phases import LAW_BLEND_DEG, PHASE_KINDS
 from .config import DEG, Aircraft, Scenario, check_compatible, effective_wind_m_s, thrust_limit_N
 from .control.collective import CollectiveLaw
 from .control.guidance import ThrustLaw, altitude_gains
@@ -25,7 +26,7 @@ from .plant import Air, Fuselage, Gear, Rotor, Structure, Wing
 
 CLIMB_TRANSITION_S = 0.25  # s: start and end acceleration transitions of the climb's double-S profile
 CLIMB_REVERSAL_S = 0.6  # s: half the duration of its mid-climb reversal from +A to -A
-LAW_BLEND_DEG = 4.0  # deg of tilt over which the thrust law passes from altitude hold to speed hold
+TILT_OMEGA = 2.0  # rad/s: the tilt's tracking law when it holds the speed (flight_control.tilt_demand)
 HOLD_OMEGA = 30.0  # rad/s: the stiff law that holds a fixed or scheduled collective
 SLAVE_RATE = 20.0  # 1/s: how fast the speed command follows the flight speed before the speed law
 SPEED_FILTER_OMEGA, SPEED_FILTER_ZETA = 2.0, 1.0  # rad/s, 1: the cruise speed-command filter
@@ -117,19 +118,28 @@ def gear_group(ac: Aircraft) -> Gear:
 
 
 def schedule_group(sc: Scenario) -> Schedule:
-    cv = sc.conversion
+    """The phase table of the scenario's resolved phases (config/phases.Segment -> flight_control.Schedule)."""
+    seg = sc.segments
+    spin = seg[0]
+    col = lambda f, dt=float: np.array([f(s) for s in seg], dt)  # noqa: E731
+    last, src = -1, []
+    for s in seg:
+        last = s.index if s.kind in ("conversion", "back_conversion") else last
+        src.append(last)
     return Schedule(
-        t_spin0=sc.spin_up.start_s, t_spin1=sc.spin_up.end_s, omega_f=sc.spin_up.rotor_speed_rad_s,
-        rotor_held=sc.rig.rotor_speed == "held",
-        t_climb0=sc.climb.start_s, t_climb1=sc.climb.end_s, h_climb=sc.climb.altitude_m,
-        climb_r=CLIMB_TRANSITION_S, climb_rm=CLIMB_REVERSAL_S,
-        t_conv0=cv.start_s, t_knee=cv.knee_s if cv.knee_s is not None else -1.0, t_conv1=cv.end_s,
-        delta_knee=cv.knee_tilt_rad, delta_f=cv.tilt_deg * DEG, tilt_blend=cv.ramp_blend_s,
-        tilt_locked=sc.rig.mode == "whirl_tower", t_cruise0=sc.cruise.start_s)
+        t_spin0=spin.t0, t_spin1=spin.t_ramp, omega_f=spin.omega, rotor_held=sc.rig.rotor_speed == "held",
+        climb_r=CLIMB_TRANSITION_S, climb_rm=CLIMB_REVERSAL_S, tilt_locked=sc.rig.mode == "whirl_tower",
+        delta_hold=sc.altitude_hold_until_deg * DEG,
+        kind=col(lambda s: PHASE_KINDS.index(s.kind), np.int64), t0=col(lambda s: s.t0), t1=col(lambda s: s.t1),
+        h0=col(lambda s: s.h0), h1=col(lambda s: s.h1), d0=col(lambda s: s.d0), d1=col(lambda s: s.d1),
+        t_knee=col(lambda s: s.t_knee), d_knee=col(lambda s: s.d_knee), blend=col(lambda s: s.blend),
+        speed=col(lambda s: s.speed), a_max=col(lambda s: s.a_max), flying=col(lambda s: float(s.flying)),
+        speed_by_tilt=col(lambda s: float(s.speed_by_tilt)), t_contact=col(lambda s: s.t_contact),
+        t_down=col(lambda s: s.t_down), tilt_src=np.array(src, np.int64))
 
 
 def control_group(ac: Aircraft, sc: Scenario, rotor: Rotor, collective: str | None = None) -> Control:
-    ctl, rig, cv = sc.controller, sc.rig, sc.conversion
+    ctl, rig = sc.controller, sc.rig
     mode = COLLECTIVE_MODES[collective or rig.collective]
     if not rig.controller_enabled and mode == MODE_FLIGHT:
         mode, theta_fixed = MODE_FIXED, ctl.ground_collective_deg * DEG
@@ -138,19 +148,19 @@ def control_group(ac: Aircraft, sc: Scenario, rotor: Rotor, collective: str | No
     K_p, K_v = altitude_gains(ctl.altitude_omega_rad_s, ctl.altitude_damping)
     M, g = ac.total_mass_kg, ac.air.gravity_m_s2
     T_max = thrust_limit_N(ac, sc)
-    law = ThrustLaw(M_total=M, g=g, K_p=K_p, K_v=K_v, K_u=ctl.speed_gain_per_s,
-                    delta_a=cv.altitude_hold_until_deg * DEG,
-                    delta_b=min(cv.altitude_hold_until_deg + LAW_BLEND_DEG, cv.tilt_deg) * DEG,
+    hold = sc.altitude_hold_until_deg
+    law = ThrustLaw(M_total=M, g=g, K_p=K_p, K_v=K_v, K_u=ctl.speed_gain_per_s, delta_a=hold * DEG,
+                    delta_b=min(hold + LAW_BLEND_DEG, sc.max_tilt_deg) * DEG,
                     T_min=-T_MIN_OVER_WEIGHT * M * g, T_max=T_max, T_band=T_BAND_OVER_T_MAX * T_max)
     coll = CollectiveLaw(sigma=rotor.solidity, a_lift=rotor.lift_slope, K=ctl.gain, tau=ctl.tau_s,
                          theta_min=ctl.collective_min_deg * DEG, theta_max=ctl.collective_max_deg * DEG)
     sched = np.array([[t, d * DEG] for t, d in rig.collective_schedule], float).reshape(-1, 2)
     return Control(mode=mode, thrust_law=law, collective_law=coll, speed_filter_omega=SPEED_FILTER_OMEGA,
-                   speed_filter_zeta=SPEED_FILTER_ZETA, U_target=sc.cruise.speed_m_s,
-                   a_max=sc.cruise.max_acceleration_m_s2, slave_rate=SLAVE_RATE,
+                   speed_filter_zeta=SPEED_FILTER_ZETA, slave_rate=SLAVE_RATE,
                    theta_ground=ctl.ground_collective_deg * DEG, theta_fixed=theta_fixed,
                    schedule=sched if len(sched) else np.zeros((1, 2)), hold_omega=HOLD_OMEGA,
-                   cyclic_c=rig.theta1c_rad, cyclic_s=rig.theta1s_rad)
+                   cyclic_c=rig.theta1c_rad, cyclic_s=rig.theta1s_rad, tilt_min=ac.wing.tilt_min_deg * DEG,
+                   tilt_omega=TILT_OMEGA)
 
 
 def static_deflection_m(ac: Aircraft, sc: Scenario) -> float:

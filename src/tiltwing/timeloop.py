@@ -238,6 +238,6 @@ def run_attributes(aircraft: Aircraft, scenario: Scenario, rec: Records) -> dict
         tiltwing_version=__version__, wall_time_s=rec.meta["wall_time_s"], step_s=rec.meta["step_s"],
         status="ok" if rec.meta["status"] == STATUS_OK else "non-finite state",
         complete=int(rec.meta["status"] == STATUS_OK),
-        total_mass_kg=aircraft.total_mass_kg, weight_N=aircraft.weight_N, cruise_speed_kt=scenario.cruise.speed_kt,
+        total_mass_kg=aircraft.total_mass_kg, weight_N=aircraft.weight_N, cruise_speed_kt=scenario.cruise_speed_kt,
         aircraft_toml=dump_toml(aircraft), scenario_toml=dump_toml(scenario),
     )

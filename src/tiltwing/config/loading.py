@@ -12,6 +12,7 @@ from typing import Any, TypeVar
 import tomli_w
 from pydantic import BaseModel, ValidationError
 
+from ._common import KT
 from .aircraft import Aircraft
 from .errors import ConfigError, Problem, problems_from_validation_error
 from .scenario import DEFAULT_CT_OVER_SIGMA_MAX, Scenario
@@ -20,6 +21,8 @@ M = TypeVar("M", bound=BaseModel)
 
 AIRCRAFT_FILE = "reference_aircraft.toml"
 SCENARIO_FILE = "paper_flight.toml"
+#: the packaged scenarios, loadable by name (load_scenario("round_trip"), tiltwing fly --scenario round_trip)
+PACKAGED_SCENARIOS = ("paper_flight", "round_trip")
 
 #: highest tip Mach number (hover, and helical in cruise) accepted: the compressible attached-flow model
 #: needs beta_M = sqrt(1 - M^2) well above 0, and its airfoil constants stop at M = 0.7-0.8.
@@ -157,10 +160,13 @@ def load_aircraft(path: str | Path | None = None) -> Aircraft:
 
 
 def load_scenario(path: str | Path | None = None) -> Scenario:
-    """Read a scenario TOML file (None: the packaged paper flight). Raises ConfigError."""
-    if path is None:
-        text = default_scenario_toml()
-        file = str(_data_dir() / SCENARIO_FILE)
+    """Read a scenario TOML file (None: the packaged paper flight; a name of PACKAGED_SCENARIOS, not a file
+    here: that packaged scenario). Raises ConfigError."""
+    name = str(path) if path is not None else None
+    if path is None or (name in PACKAGED_SCENARIOS and not Path(name).exists()):
+        file_name = SCENARIO_FILE if path is None else f"{name}.toml"
+        text = _packaged_text(file_name)
+        file = str(_data_dir() / file_name)
         return _validate(Scenario, _parse(text, file, "scenario"), file, _data_dir(), text, "scenario")
     data, text, base = _read(path, "scenario")
     return _validate(Scenario, data, str(path), base, text, "scenario")
@@ -188,7 +194,7 @@ def thrust_limit_N(aircraft: Aircraft, scenario: Scenario) -> float:
     """The thrust command limit: controller.thrust_max_N, or C_T/sigma = DEFAULT_CT_OVER_SIGMA_MAX (0.16) at the spin-up rotor speed."""
     if scenario.controller.thrust_max_N is not None:
         return scenario.controller.thrust_max_N
-    return aircraft.thrust_at_N(DEFAULT_CT_OVER_SIGMA_MAX, scenario.spin_up.rotor_speed_rad_s)
+    return aircraft.thrust_at_N(DEFAULT_CT_OVER_SIGMA_MAX, scenario.rotor_speed_rad_s)
 
 
 def effective_wind_m_s(aircraft: Aircraft, scenario: Scenario) -> tuple[float, float, float]:
@@ -246,7 +252,7 @@ def step_rates(aircraft: Aircraft, scenario: Scenario) -> dict[str, float]:
     if not scenario.rig.vacuum:
         r = aircraft.rotor
         out["aero"] = h * aircraft.air.speed_of_sound_m_s / (r.bl_time_constant_factor * r.chord_m)
-        out["flap_aero"] = h * aircraft.lock_number * scenario.spin_up.rotor_speed_rad_s / 8.0
+        out["flap_aero"] = h * aircraft.lock_number * scenario.rotor_speed_rad_s / 8.0
     return out
 
 
@@ -272,22 +278,23 @@ def check_compatible(aircraft: Aircraft, scenario: Scenario, aircraft_source: st
         add("rig.initial_flap_deg", list(rig.initial_flap_deg),
             f"angles between rotor.droop_stop_deg = {r.droop_stop_deg:g} and rotor.up_stop_deg = "
             f"{r.up_stop_deg:g} deg ({aircraft_source})")
-    tilt = scenario.conversion.tilt_deg
-    if not w.tilt_min_deg <= tilt <= w.tilt_max_deg:
-        add("conversion.tilt_deg", tilt, f"within the tilt joint's range [wing.tilt_min_deg, wing.tilt_max_deg] = "
-            f"[{w.tilt_min_deg:g}, {w.tilt_max_deg:g}] deg ({aircraft_source})")
-    omega = scenario.spin_up.rotor_speed_rad_s
+    for path, tilt in phase_values(scenario, "tilt_deg", "conversion.tilt_deg"):
+        if not w.tilt_min_deg <= tilt <= w.tilt_max_deg:
+            add(path, tilt, f"within the tilt joint's range [wing.tilt_min_deg, wing.tilt_max_deg] = "
+                f"[{w.tilt_min_deg:g}, {w.tilt_max_deg:g}] deg ({aircraft_source})")
+    omega = scenario.rotor_speed_rad_s
     a = aircraft.air.speed_of_sound_m_s
     tip = r.tip_speed(omega)
     if tip / a >= MAX_TIP_MACH:
-        add("spin_up.rotor_speed_rad_s", omega, f"hover tip Mach Omega R / a < {MAX_TIP_MACH} "
+        add(phase_path(scenario, 0, "rotor_speed_rad_s", "spin_up.rotor_speed_rad_s"), omega,
+            f"hover tip Mach Omega R / a < {MAX_TIP_MACH} "
             f"(got {tip / a:.3f} with rotor.radius_m = {r.radius_m:g} m, air.speed_of_sound_m_s = {a:g} m/s in "
             f"{aircraft_source})")
-    helical = math.hypot(tip, scenario.cruise.speed_m_s) / a
-    if helical >= MAX_TIP_MACH:
-        add("cruise.speed_kt", scenario.cruise.speed_kt,
-            f"helical tip Mach sqrt((Omega R)^2 + V^2) / a < {MAX_TIP_MACH} (got {helical:.3f} with the rotor of "
-            f"{aircraft_source})")
+    for path, v_kt in phase_values(scenario, "speed_kt", "cruise.speed_kt"):
+        helical = math.hypot(tip, v_kt * KT) / a
+        if helical >= MAX_TIP_MACH:
+            add(path, v_kt, f"helical tip Mach sqrt((Omega R)^2 + V^2) / a < {MAX_TIP_MACH} (got {helical:.3f} "
+                f"with the rotor of {aircraft_source})")
     if (scenario.rig.mode == "free" and scenario.controller.thrust_max_N is not None
             and scenario.controller.thrust_max_N <= aircraft.weight_N):
         add("controller.thrust_max_N", scenario.controller.thrust_max_N,
@@ -296,6 +303,22 @@ def check_compatible(aircraft: Aircraft, scenario: Scenario, aircraft_source: st
     _step_problems(aircraft, scenario, add, aircraft_source, scenario_source)
     if problems:
         raise ConfigError(problems, "aircraft and scenario combination")
+
+
+def phase_path(scenario: Scenario, i: int, field: str, table1_path: str) -> str:
+    """The field's path in the file: ``phases[i].field (kind)`` or, in the Table 1 form, its section's."""
+    if scenario.table1:
+        return table1_path
+    return f"phases[{i}].{field} ({scenario.flight[i].kind})"
+
+
+def phase_values(scenario: Scenario, field: str, table1_path: str) -> list[tuple[str, float]]:
+    """(path, value) of every phase that sets ``field`` (the Table 1 form: its one section's)."""
+    if scenario.table1:
+        section, name = table1_path.split(".")
+        return [(table1_path, getattr(getattr(scenario, section), name))]
+    return [(phase_path(scenario, i, field, table1_path), getattr(p, field)) for i, p in enumerate(scenario.flight)
+            if getattr(p, field) is not None]
 
 
 def _step_problems(aircraft: Aircraft, scenario: Scenario, add, aircraft_source: str, scenario_source: str) -> None:
@@ -329,7 +352,7 @@ def _step_problems(aircraft: Aircraft, scenario: Scenario, add, aircraft_source:
             f"{MAX_STEP_X_AERO_RATE:g}; got {x:.3g}: the explicit RK4 step diverges beyond about 2.8)")
     x = rates.get("flap_aero")
     if x is not None and x > MAX_STEP_X_RATE:
-        omega, gamma = scenario.spin_up.rotor_speed_rad_s, aircraft.lock_number
+        omega, gamma = scenario.rotor_speed_rad_s, aircraft.lock_number
         add("solver.step_s", h,
             f"<= {MAX_STEP_X_RATE * 8.0 / (gamma * omega):.3g} s for the aerodynamic flap damping of the blades, "
             f"gamma Omega / 8 = {gamma * omega / 8.0:.4g} 1/s with spin_up.rotor_speed_rad_s = {omega:g} rad/s and "

@@ -1,10 +1,16 @@
-"""The scenario: solver settings, the flight path (the paper's Table 1), controller, test rig, output."""
+"""The scenario: solver settings, the flight (an ordered list of phases, config/phases.py), controller, test rig,
+output.
+
+Two forms of the flight: ``[[phases]]`` (any list, config/phases.py), or the fixed sections of the paper's
+Table 1 (``[spin_up]``, ``[climb]``, ``[hover]``, ``[conversion]``, ``[cruise]``; the packaged paper_flight.toml),
+converted to the list by ``table1_phases``. Either way ``Scenario.flight`` is the list and ``Scenario.segments``
+the resolved, checked phases."""
 
 from __future__ import annotations
 
-from typing import Annotated, Literal, Optional
+from typing import Annotated, Any, Literal, Optional
 
-from pydantic import BeforeValidator, model_validator
+from pydantic import BeforeValidator, PrivateAttr, model_validator
 
 from ._common import (
     DEG,
@@ -23,6 +29,7 @@ from ._common import (
     length_check,
     si,
 )
+from .phases import Phase, Segment, segments
 
 #: largest integrator step the model allows, s. The rotor period at 40 rad/s is 157 ms (2 ms = 80 steps a
 #: revolution) and the impulsive unsteady-aerodynamic states have a time constant of about 1 ms.
@@ -127,8 +134,9 @@ class Conversion(ConfigModel):
     end_s: Float = F(26.0, "conversion end (tilt reaches tilt_deg)", "s", gt=0, check="> start_s")
     tilt_deg: Float = F(85.0, "final wing tilt (the paper's 85 deg: a 1/rev flap remains in cruise)", "deg", gt=0,
                         le=180, check="in [wing.tilt_min_deg, wing.tilt_max_deg]")
-    altitude_hold_until_deg: Float = F(75.0, "tilt up to which the thrust holds altitude; beyond it, speed",
-                                       "deg", gt=0, check="< tilt_deg")
+    altitude_hold_until_deg: Float = F(75.0, "tilt up to which the thrust holds altitude; beyond it, speed "
+                                       "(the phase list: controller.altitude_hold_until_deg)", "deg", gt=0,
+                                       check="< tilt_deg")
     ramp_blend_s: Float = F(2.0, "duration of each smooth end of the constant-rate tilt", "s", gt=0,
                             check="<= (end_s - start_s)/2")
     knee_s: Optional[Float] = F(21.0, "time the tilt reaches knee_tilt_deg: a faster first segment and a slower "
@@ -196,6 +204,9 @@ class Controller(ConfigModel):
     altitude_omega_rad_s: Float = F(3.5, "natural frequency of the altitude loop (K_p = w^2)", "rad/s", gt=0)
     altitude_damping: Float = F(1.0, "damping ratio of the altitude loop (K_v = 2 zeta w)", "-", gt=0)
     speed_gain_per_s: Float = F(1.0, "speed-loop gain K_u", "1/s", gt=0)
+    altitude_hold_until_deg: Optional[Float] = F(None, "tilt up to which the thrust holds altitude; beyond it "
+                                                 "(plus 4 deg of blend), the speed (default 75; the Table 1 form: "
+                                                 "conversion.altitude_hold_until_deg)", "deg", gt=0, lt=90)
     thrust_max_N: Optional[Float] = F(None, "thrust command limit (optional; default C_T/sigma = 0.16 at the "
                                       "spin-up rotor speed, see tiltwing.config.thrust_limit_N)", "N", gt=0,
                                       check="> weight (free flight)")
@@ -294,32 +305,128 @@ class Output(ConfigModel):
     csv: Bool = F(False, "write the results as CSV")
 
 
+TABLE1 = ("spin_up", "climb", "hover", "conversion", "cruise")
+DEFAULT_HOLD_UNTIL_DEG = 75.0
+
+
+def table1_phases(spin_up: SpinUp, climb: Climb, hover: Hover, conversion: Conversion, cruise: Cruise
+                  ) -> tuple[Phase, ...]:
+    """The Table 1 sections as the phase list: spin-up to the climb start (the rotor ramp over spin_up's own
+    times), climb, hover from the climb's end to the conversion start (as the schedules flew it), conversion,
+    a hold where the conversion ends before the cruise starts, cruise."""
+    cv, cr = conversion, cruise
+    out = [Phase(kind="spin_up", start_s=spin_up.start_s, end_s=climb.start_s,
+                 rotor_speed_rad_s=spin_up.rotor_speed_rad_s, ramp_s=spin_up.end_s - spin_up.start_s),
+           Phase(kind="climb", start_s=climb.start_s, end_s=climb.end_s, altitude_ft=climb.altitude_ft)]
+    if cv.start_s > climb.end_s:
+        out.append(Phase(kind="hover", start_s=climb.end_s, end_s=cv.start_s))
+    knee = {} if cv.knee_s is None else dict(knee_s=cv.knee_s, knee_tilt_deg=cv.knee_tilt_deg)
+    out.append(Phase(kind="conversion", start_s=cv.start_s, end_s=cv.end_s, tilt_deg=cv.tilt_deg,
+                     ramp_blend_s=cv.ramp_blend_s, speed_kt=cr.speed_kt, max_acceleration_g=cr.max_acceleration_g,
+                     **knee))
+    if cr.start_s > cv.end_s:
+        out.append(Phase(kind="hold", start_s=cv.end_s, end_s=cr.start_s))
+    out.append(Phase(kind="cruise", start_s=cr.start_s, end_s=cr.end_s, speed_kt=cr.speed_kt))
+    return tuple(out)
+
+
 class Scenario(ConfigModel):
-    """A simulation: solver, flight path phases (the paper's Table 1), controller, rig, output."""
+    """A simulation: solver, the flight's phases (a list, or the paper's Table 1 sections), controller, rig,
+    output."""
 
     solver: Solver = F(Solver, "time integration")
-    spin_up: SpinUp = F(SpinUp, "phase 1: rotor spin-up")
-    climb: Climb = F(Climb, "phase 2: vertical climb")
-    hover: Hover = F(Hover, "phase 3: hover")
-    conversion: Conversion = F(Conversion, "phase 4: conversion")
-    cruise: Cruise = F(Cruise, "phase 5: cruise")
+    phases: Optional[tuple[Phase, ...]] = F(None, "the flight: an ordered list of [[phases]] (config/phases.py); "
+                                            "when given, the Table 1 sections below are left out")
+    spin_up: Optional[SpinUp] = F(SpinUp, "Table 1 form, phase 1: rotor spin-up")
+    climb: Optional[Climb] = F(Climb, "Table 1 form, phase 2: vertical climb")
+    hover: Optional[Hover] = F(Hover, "Table 1 form, phase 3: hover")
+    conversion: Optional[Conversion] = F(Conversion, "Table 1 form, phase 4: conversion")
+    cruise: Optional[Cruise] = F(Cruise, "Table 1 form, phase 5: cruise")
     controller: Controller = F(Controller, "flight controller")
     rig: Rig = F(Rig, "test rig and overrides")
     output: Output = F(Output, "output files")
 
+    _segments: tuple = PrivateAttr(default=())
+
+    @model_validator(mode="before")
+    @classmethod
+    def _one_form(cls, data: Any) -> Any:
+        if isinstance(data, dict) and data.get("phases") is not None:
+            given = [k for k in TABLE1 if data.get(k) is not None]
+            if given:
+                raise fail(*[(k, data[k], "left out: [[phases]] is given (one form of the flight, not both)")
+                             for k in given])
+            data = {**data, **{k: None for k in TABLE1}}
+        return data
+
+    @property
+    def table1(self) -> bool:
+        """The flight is written as the paper's Table 1 sections."""
+        return self.phases is None
+
+    @property
+    def flight(self) -> tuple[Phase, ...]:
+        """The phases flown: the list given, or the Table 1 sections converted (table1_phases)."""
+        if self.phases is not None:
+            return self.phases
+        return table1_phases(self.spin_up, self.climb, self.hover, self.conversion, self.cruise)
+
+    @property
+    def segments(self) -> tuple[Segment, ...]:
+        """The phases resolved and checked (config/phases.segments)."""
+        return self._segments
+
+    @property
+    def altitude_hold_until_deg(self) -> float:
+        """The tilt up to which the thrust holds altitude (deg)."""
+        if self.table1:
+            return self.conversion.altitude_hold_until_deg
+        c = self.controller.altitude_hold_until_deg
+        return DEFAULT_HOLD_UNTIL_DEG if c is None else c
+
+    @property
+    def rotor_speed_rad_s(self) -> float:
+        """The rotor speed of the spin-up (rad/s)."""
+        return self.segments[0].omega
+
+    @property
+    def max_tilt_deg(self) -> float:
+        """The highest tilt the phases ask for (deg; 0 when none tilts)."""
+        return max([p.tilt_deg for p in self.flight if p.tilt_deg is not None], default=0.0)
+
+    @property
+    def cruise_speed_kt(self) -> float:
+        """The highest speed target of the flight (kt)."""
+        return max(s.speed for s in self.segments) / KT
+
+    @property
+    def end_s(self) -> float:
+        """End of the last phase (s)."""
+        return self.segments[-1].t1
+
     @model_validator(mode="after")
     def _check(self) -> Scenario:
         problems = []
-        chain = (("spin_up", self.spin_up), ("climb", self.climb), ("hover", self.hover),
-                 ("conversion", self.conversion), ("cruise", self.cruise))
-        for (n0, p0), (n1, p1) in zip(chain, chain[1:]):
-            if p1.start_s < p0.end_s:
-                problems.append((f"{n1}.start_s", p1.start_s,
-                                 f">= {n0}.end_s = {p0.end_s:g} s (phases in order spin_up, climb, hover, "
-                                 "conversion, cruise, not overlapping)"))
-        if self.solver.end_time_s > self.cruise.end_s:
-            problems.append(("solver.end_time_s", self.solver.end_time_s,
-                             f"<= cruise.end_s = {self.cruise.end_s:g} s (the schedules end with the cruise)"))
-        if problems:
-            raise fail(*problems)
+        if self.table1:
+            chain = tuple((n, getattr(self, n)) for n in TABLE1)
+            for (n0, p0), (n1, p1) in zip(chain, chain[1:]):
+                if p1.start_s < p0.end_s:
+                    problems.append((f"{n1}.start_s", p1.start_s,
+                                     f">= {n0}.end_s = {p0.end_s:g} s (phases in order spin_up, climb, hover, "
+                                     "conversion, cruise, not overlapping)"))
+            c = self.controller.altitude_hold_until_deg
+            if c is not None and c != self.conversion.altitude_hold_until_deg:
+                problems.append(("controller.altitude_hold_until_deg", c, "left out or equal to "
+                                 f"conversion.altitude_hold_until_deg = {self.conversion.altitude_hold_until_deg:g} "
+                                 "deg (the Table 1 form sets it there)"))
+            if problems:
+                raise fail(*problems)
+            if self.solver.end_time_s > self.cruise.end_s:
+                raise fail(("solver.end_time_s", self.solver.end_time_s,
+                            f"<= cruise.end_s = {self.cruise.end_s:g} s (the schedules end with the cruise)"))
+        self._segments = tuple(segments(self.flight, self.altitude_hold_until_deg,
+                                        self.rig.rotor_speed == "held"))
+        if self.solver.end_time_s > self.end_s + 1e-9:
+            raise fail(("solver.end_time_s", self.solver.end_time_s,
+                        f"<= the end of the last phase, {self.end_s:g} s (the schedules end there)"))
         return self

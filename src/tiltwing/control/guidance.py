@@ -19,6 +19,12 @@ Speed hold, last 10 deg of tilt and cruise (U_c, U_c_dot from the command filter
 
     T* sin(delta) = M ( U_c_dot + K_u (U_c - u) ) - F_aero,X
 
+Thrust direction (thrust vectoring, the tilt holding the speed while the thrust holds altitude, from a
+back-conversion on; flight_control.tilt_demand): the force both laws ask for, and its angle from the vertical,
+
+    F_x* = M ( U_c_dot + K_u (U_c - u) ) - F_aero,X,   F_z* = M ( g + yc_ddot + K_v (yc_dot - y_dot) + K_p (yc - y) ) - F_aero,Z
+    delta* = atan2(F_x*, F_z*)      (with T* cos(delta) = F_z*, T* sin(delta*) = F_x*)
+
 Blend (C2 in delta): w = S((delta - delta_a)/(delta_b - delta_a)), quintic S, and
     T*_raw = (1 - w) T*_alt + w T*_speed,    T* = soft_clip(T*_raw, T_min, T_max, T_band).
 
@@ -86,6 +92,14 @@ def thrust_speed_hold(M_total, U_c, U_c_dot, u, K_u, F_aero_x, sin_delta):
     """T* (N): T* sin(delta) = M (U_c_dot + K_u (U_c - u)) - F_aero_x."""
     Fx = M_total * (U_c_dot + K_u * (U_c - u)) - F_aero_x
     return Fx / _guard(sin_delta)
+
+
+@numba.njit(cache=True)
+def thrust_direction(law, yc, yc_dot, yc_ddot, y, y_dot, U_c, U_c_dot, u, F_aero_x, F_aero_z):
+    """delta* (rad) = atan2(F_x*, F_z*): the shaft tilt whose thrust holds both the altitude and the speed."""
+    Fz = law.M_total * (law.g + yc_ddot + law.K_v * (yc_dot - y_dot) + law.K_p * (yc - y)) - F_aero_z
+    Fx = law.M_total * (U_c_dot + law.K_u * (U_c - u)) - F_aero_x
+    return math.atan2(Fx, Fz)
 
 
 @numba.njit(cache=True)

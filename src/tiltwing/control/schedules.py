@@ -212,3 +212,17 @@ def ramp_two_rate(t, t0, tk, t1, y0, yk, y1, t_blend):
     v = r1 * S1 + (r2 - r1) * S2 - r2 * S3
     a = (r1 * d1 + (r2 - r1) * d2 - r2 * d3) / tb
     return y, v, a
+
+
+# ---------------------------------------------------------------------------------------------------------
+# The phase table (config/phases.py resolved by model.schedule_group): arrays over the phases, times in s.
+
+@numba.njit(cache=True, _nrt=False)
+def phase_index(t0, t, n):
+    """Index of the phase holding t: the last i with t >= t0[i] (phases contiguous, the last one extended
+    past its end); -1 before the first phase (at rest on the ground)."""
+    for i in range(n - 1, -1, -1):
+        if t >= t0[i]:
+            return i
+    return -1
+
