@@ -60,7 +60,7 @@ def _controller(m, w, t, y, reps):
     for _ in range(reps):
         r = references(m.schedule, t)
         controller_output(m, w, t, y, r)
-        controller_rates(m, w, y)
+        controller_rates(m, w, y, r)
 
 
 @njit(cache=True, _nrt=False)

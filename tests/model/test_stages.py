@@ -159,6 +159,6 @@ def test_controller_rates_slave_the_speed_command():
     a = sim.layout.addr
     w.qddot[a.x] = 1.5
     sim.y[a.control], sim.y[a.control + 1] = 30.0, 1.5
-    controller_rates(m, w, sim.y)
+    controller_rates(m, w, sim.y, references(m.schedule, 11.0))  # hover: before the speed law
     assert w.ydot[a.control] == pytest.approx(1.5, rel=1e-15) and w.ydot[a.control + 1] == 0.0
 

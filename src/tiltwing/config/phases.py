@@ -75,10 +75,6 @@ REQUIRED = {"spin_up": ("rotor_speed_rad_s",), "climb": ("altitude_ft",), "conve
             "acceleration": ("speed_kt",), "deceleration": ("speed_kt",), "descent": ("altitude_ft",)}
 _TARGETS = tuple(sorted({f for v in KIND_FIELDS.values() for f in v}))
 
-#: default tolerances of the mission check (docs/mission.md), per phase overridable
-ALTITUDE_TOL_FT = 3.0
-SPEED_TOL_KT = 3.0
-TILT_TOL_DEG = 0.01
 
 
 class Phase(ConfigModel):
@@ -116,10 +112,12 @@ class Phase(ConfigModel):
                                    check="<= half the hover induced velocity (vortex ring)")
     collective_down_s: Optional[Float] = F(None, "landing: time to put the collective down after gear contact "
                                            "(default 1 s)", "s", gt=0)
-    altitude_tol_ft: Float = F(ALTITUDE_TOL_FT, "mission check: allowed altitude error at the phase end "
-                               "(hover, hold, descent: over the whole phase)", "ft", gt=0)
-    speed_tol_kt: Float = F(SPEED_TOL_KT, "mission check: allowed speed error at the phase end", "kt", gt=0)
-    tilt_tol_deg: Float = F(TILT_TOL_DEG, "mission check: allowed tilt error at the phase end", "deg", gt=0)
+    altitude_tol_ft: Optional[Float] = F(None, "mission check: allowed altitude error (default per kind, "
+                                         "docs/mission.md: 3 ft, a conversion's hold 20 ft, a landing 0.5 ft)",
+                                         "ft", gt=0)
+    speed_tol_kt: Optional[Float] = F(None, "mission check: allowed speed error (default 3 kt)", "kt", gt=0)
+    tilt_tol_deg: Optional[Float] = F(None, "mission check: allowed tilt error at the phase end (default: "
+                                      "conversion 0.01 deg, back_conversion 5 deg)", "deg", gt=0)
 
     @model_validator(mode="after")
     def _check(self) -> Phase:
