@@ -89,12 +89,14 @@ tilt_src (int): the phase whose tilt ramp holds in this one (-1: none, tilt 0)."
 Control = namedtuple("Control", [
     "mode", "thrust_law", "collective_law", "speed_filter_omega", "speed_filter_zeta", "slave_rate",
     "theta_ground", "theta_fixed", "schedule", "hold_omega", "cyclic_c", "cyclic_s", "tilt_min", "tilt_omega",
+    "wing_lift_slope_area", "wing_kp", "wing_kv", "wing_tilt_max",
 ])
 """mode (MODE_*); control.ThrustLaw; control.CollectiveLaw; the speed-command filter (rad/s, 1); slave_rate
 (1/s) of the speed command until the speed law's blend starts (thrust_law.delta_a); ground and fixed
 collectives (rad); the collective schedule ((n, 2): s, rad); hold_omega (rad/s) of the hold law; the
 scenario's swashplate cyclic theta1c, theta1s (rad), passed to the plant's cyclic inputs; the lowest tilt of
-the thrust-vectoring law (rad) and its tracking frequency (rad/s)."""
+the thrust-vectoring law (rad) and its tracking frequency (rad/s); the wing-borne altitude hold: the wing's
+lift slope times its area (m^2/rad), its gains (1/s^2, 1/s) and its largest tilt correction (rad)."""
 
 References = namedtuple("References", ["tilt", "tilt_rate", "tilt_acc", "azimuth", "rotor_speed", "rotor_acc",
                                        "yc", "yc_rate", "yc_acc", "phase", "speed", "a_max", "law_weight",
@@ -251,17 +253,25 @@ def collective_demand(m, w, t, y, r, CT_cmd):
 
 @njit(cache=True, _nrt=False)
 def tilt_demand(m, w, y, r):
-    """delta_ddot (rad/s^2): the schedule's, or with the vectoring weight r.vector_weight > 0 the tracking law
-    toward the thrust direction that holds altitude and speed (module docstring)."""
-    wv = r.vector_weight
-    if wv <= 0.0:
+    """delta_ddot (rad/s^2): the schedule's, or from a back-conversion on (r.speed_by_tilt) the tracking law
+    toward the schedule corrected by the wing-borne altitude hold and the thrust vectoring (module docstring)."""
+    if r.speed_by_tilt <= 0.0:
         return r.tilt_acc
     a, c, g = m.addr, m.control, w.diag
-    d_star = thrust_direction(c.thrust_law, r.yc, r.yc_rate, r.yc_acc, y[a.q + a.z], y[a.qdot + a.z],
-                              y[a.control], y[a.control + 1], y[a.qdot + a.x], g[OUT.wing_Fx] + g[OUT.fus_Fx],
-                              g[OUT.wing_Fz] + g[OUT.fus_Fz])
-    d_star = min(max(d_star, c.tilt_min), c.thrust_law.delta_a)
-    d_ref = r.tilt + wv * (d_star - r.tilt)
+    wv, ws = r.vector_weight, g[OUT.speed_weight]
+    d_ref = r.tilt
+    if ws > 0.0:  # speed hold: the wing's lift holds the altitude, through its angle of attack
+        u = y[a.qdot + a.x]
+        dL = max(0.5 * m.air.rho * u * u * c.wing_lift_slope_area, c.thrust_law.M_total * c.thrust_law.g)
+        e = c.wing_kp * (y[a.q + a.z] - r.yc) + c.wing_kv * (y[a.qdot + a.z] - r.yc_rate)
+        dd = c.thrust_law.M_total * e / dL
+        d_ref += ws * min(max(dd, -c.wing_tilt_max), c.wing_tilt_max)
+    if wv > 0.0:  # altitude hold by the thrust: its direction holds the speed
+        d_star = thrust_direction(c.thrust_law, r.yc, r.yc_rate, r.yc_acc, y[a.q + a.z], y[a.qdot + a.z],
+                                  y[a.control], y[a.control + 1], y[a.qdot + a.x],
+                                  g[OUT.wing_Fx] + g[OUT.fus_Fx], g[OUT.wing_Fz] + g[OUT.fus_Fz])
+        d_star = min(max(d_star, c.tilt_min), c.thrust_law.delta_a)
+        d_ref += wv * (d_star - r.tilt)
     wt = c.tilt_omega
     return ((1.0 - wv) * r.tilt_acc + wt * wt * (d_ref - y[a.q + a.tilt])
             + 2.0 * wt * ((1.0 - wv) * r.tilt_rate - y[a.qdot + a.tilt]))

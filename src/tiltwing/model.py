@@ -27,6 +27,8 @@ from .plant import Air, Fuselage, Gear, Rotor, Structure, Wing
 CLIMB_TRANSITION_S = 0.25  # s: start and end acceleration transitions of the climb's double-S profile
 CLIMB_REVERSAL_S = 0.6  # s: half the duration of its mid-climb reversal from +A to -A
 TILT_OMEGA = 2.0  # rad/s: the tilt's tracking law when it holds the speed (flight_control.tilt_demand)
+WING_ALT_OMEGA = 0.7  # rad/s: the wing-borne altitude hold through the tilt, critically damped, below TILT_OMEGA
+WING_TILT_MAX_DEG = 15.0  # deg: its largest correction of the scheduled tilt
 HOLD_OMEGA = 30.0  # rad/s: the stiff law that holds a fixed or scheduled collective
 SLAVE_RATE = 20.0  # 1/s: how fast the speed command follows the flight speed before the speed law
 SPEED_FILTER_OMEGA, SPEED_FILTER_ZETA = 2.0, 1.0  # rad/s, 1: the cruise speed-command filter
@@ -160,7 +162,9 @@ def control_group(ac: Aircraft, sc: Scenario, rotor: Rotor, collective: str | No
                    theta_ground=ctl.ground_collective_deg * DEG, theta_fixed=theta_fixed,
                    schedule=sched if len(sched) else np.zeros((1, 2)), hold_omega=HOLD_OMEGA,
                    cyclic_c=rig.theta1c_rad, cyclic_s=rig.theta1s_rad, tilt_min=ac.wing.tilt_min_deg * DEG,
-                   tilt_omega=TILT_OMEGA)
+                   tilt_omega=TILT_OMEGA,
+                   wing_lift_slope_area=ac.wing.area_m2 * lift_slope(load_airfoil(ac.wing.airfoil)),
+                   wing_kp=WING_ALT_OMEGA ** 2, wing_kv=2.0 * WING_ALT_OMEGA, wing_tilt_max=WING_TILT_MAX_DEG * DEG)
 
 
 def static_deflection_m(ac: Aircraft, sc: Scenario) -> float:

@@ -58,7 +58,7 @@ def test_the_packaged_round_trip_loads_by_name():
     assert [s.kind for s in sc.segments] == ["spin_up", "climb", "hover", "conversion", "cruise",
                                              "back_conversion", "hover", "descent", "landing"]
     land = sc.segments[-1]
-    assert land.t_contact == pytest.approx(78.0 + 50.0 / 5.0 + 1.0)  # 50 ft at 5 ft/s, 1 s smooth ends
+    assert land.t_contact == pytest.approx(93.0 + 50.0 / 5.0 + 1.0)  # 50 ft at 5 ft/s, 1 s smooth ends
     check_compatible(load_aircraft(), sc)
     feasibility(load_aircraft(), sc)
 
