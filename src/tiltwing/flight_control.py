@@ -37,13 +37,16 @@ dU_c/dt = xddot + k (u - U_c), dU_c_dot/dt = k (clip(xddot, +-a_max) - U_c_dot),
 end of the altitude hold, so that the speed law starts without a jump; then (and in every phase from a
 back-conversion on) the rate-limited filter of control/command_filter.py toward the phase's target.
 
-Tilt: the schedule's acceleration, except from a back-conversion on, where the tilt holds the speed once the
-thrust holds altitude (thrust vectoring; control/guidance.thrust_direction gives delta* = atan2(F_x*, F_z*) of
-the force that holds both): the reference delta_ref = delta_s + w_v (clip(delta*) - delta_s), weight
-w_v = 1 - S(delta_s / delta_a) rising as the scheduled tilt delta_s falls below the altitude-hold limit
-delta_a, delta* clipped to [wing.tilt_min, delta_a], tracked by
-delta_ddot = (1 - w_v) delta_s'' + w_t^2 (delta_ref - delta) + 2 w_t ((1 - w_v) delta_s' - delta_dot)
-(exactly the schedule when w_v = 0).
+Tilt: the schedule's acceleration, except from a back-conversion on, where the tilt is a feedback output
+(docs/control.md section 7): while the thrust holds the speed (its weight w_s), the wing's lift holds the
+altitude through the tilt: the wing must give F_need = M (g + K_ph (y_c - y) + K_vh (y_c' - y')) - T cos delta -
+F_fus,Z, and the tilt moves by Delta_h = (F_wing,Z - F_need) / max(q S a_w, W) (more tilt, less angle of
+attack), clipped to +-wing_tilt_max; while the thrust holds altitude, its direction holds the speed (thrust vectoring;
+control/guidance.thrust_direction gives delta* = atan2(F_x*, F_z*) of the force that holds both), weight
+w_v' = 1 - S(delta_s / delta_a), delta* clipped to [wing.tilt_min, delta_a]. The reference
+delta_ref = (1 - w_s) (delta_s + w_v' (delta* - delta_s)) + w_s (delta + Delta_h) is tracked by
+delta_ddot = f delta_s'' + w_t^2 (delta_ref - delta) + 2 w_t (f delta_s' - delta_dot), f = (1 - w_s)(1 - w_v')
+the weight of the schedule itself.
 
 The recorded phase is the kind code of config.phases.PHASE_KINDS (PHASES: 0 is "ground", before and during
 the spin-up). Units: SI (s, m, rad, N).
@@ -52,6 +55,8 @@ the spin-up). Units: SI (s, m, rad, N).
 from __future__ import annotations
 
 from collections import namedtuple
+
+import math
 
 import numpy as np
 from numba import njit
@@ -258,23 +263,27 @@ def tilt_demand(m, w, y, r):
     if r.speed_by_tilt <= 0.0:
         return r.tilt_acc
     a, c, g = m.addr, m.control, w.diag
-    wv, ws = r.vector_weight, g[OUT.speed_weight]
+    ws = g[OUT.speed_weight]
+    wv = r.vector_weight * (1.0 - ws)  # vectoring only where the thrust holds the altitude
+    d_now = y[a.q + a.tilt]
     d_ref = r.tilt
     if ws > 0.0:  # speed hold: the wing's lift holds the altitude, through its angle of attack
+        law = c.thrust_law
         u = y[a.qdot + a.x]
-        dL = max(0.5 * m.air.rho * u * u * c.wing_lift_slope_area, c.thrust_law.M_total * c.thrust_law.g)
-        e = c.wing_kp * (y[a.q + a.z] - r.yc) + c.wing_kv * (y[a.qdot + a.z] - r.yc_rate)
-        dd = c.thrust_law.M_total * e / dL
-        d_ref += ws * min(max(dd, -c.wing_tilt_max), c.wing_tilt_max)
+        dL = max(0.5 * m.air.rho * u * u * c.wing_lift_slope_area, law.M_total * law.g)
+        need = (law.M_total * (law.g + c.wing_kp * (r.yc - y[a.q + a.z]) + c.wing_kv * (r.yc_rate - y[a.qdot + a.z]))
+                - g[OUT.thrust] * math.cos(d_now) - g[OUT.fus_Fz])
+        dd = (g[OUT.wing_Fz] - need) / dL  # more tilt, less angle of attack, less lift
+        dd = min(max(dd, -c.wing_tilt_max), c.wing_tilt_max)
+        d_ref = (1.0 - ws) * r.tilt + ws * (d_now + dd)
     if wv > 0.0:  # altitude hold by the thrust: its direction holds the speed
         d_star = thrust_direction(c.thrust_law, r.yc, r.yc_rate, r.yc_acc, y[a.q + a.z], y[a.qdot + a.z],
                                   y[a.control], y[a.control + 1], y[a.qdot + a.x],
                                   g[OUT.wing_Fx] + g[OUT.fus_Fx], g[OUT.wing_Fz] + g[OUT.fus_Fz])
         d_star = min(max(d_star, c.tilt_min), c.thrust_law.delta_a)
         d_ref += wv * (d_star - r.tilt)
-    wt = c.tilt_omega
-    return ((1.0 - wv) * r.tilt_acc + wt * wt * (d_ref - y[a.q + a.tilt])
-            + 2.0 * wt * ((1.0 - wv) * r.tilt_rate - y[a.qdot + a.tilt]))
+    wt, ff = c.tilt_omega, (1.0 - ws) * (1.0 - r.vector_weight)  # ff: the weight of the schedule itself
+    return ff * r.tilt_acc + wt * wt * (d_ref - d_now) + 2.0 * wt * (ff * r.tilt_rate - y[a.qdot + a.tilt])
 
 
 @njit(cache=True, _nrt=False)
@@ -294,7 +303,9 @@ def controller_output(m, w, t, y, r):
         w.u[IN.cyclic_s] = m.control.cyclic_s
     g[OUT.coll_limit] = flag
     g[OUT.theta0_ddot] = w.u[IN.collective]
-    g[OUT.delta_sched] = r.tilt
+    # the tilt's reference: the schedule, or under feedback (from a back-conversion on) the tilt itself, as no
+    # position is prescribed there (the driving-constraint drift check of health.py has nothing to compare)
+    g[OUT.delta_sched] = r.tilt if r.speed_by_tilt <= 0.0 else y[m.addr.q + m.addr.tilt]
     g[OUT.psi_sched] = r.azimuth
     g[OUT.omega_sched] = r.rotor_speed
     g[OUT.phase] = r.phase
