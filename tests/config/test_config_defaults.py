@@ -8,6 +8,7 @@ import tomllib
 
 import pytest
 from pydantic import ValidationError
+from tiltwing.config.reference import section_class
 
 from tiltwing.config import (
     Aircraft,
@@ -37,7 +38,11 @@ def test_packaged_file_lists_every_key_with_a_comment(text_fn, top):
     text = text_fn()
     data = tomllib.loads(text)
     for section, info in top.model_fields.items():
-        for key, field in info.annotation.model_fields.items():
+        cls, array = section_class(info.annotation)
+        if array:  # [[phases]]: the other form of the flight, shown in data/round_trip.toml
+            assert f"[[{section}]]" in text, f"[[{section}]] not mentioned"
+            continue
+        for key, field in cls.model_fields.items():
             if field.default is None:  # optional, derived when absent: shown commented out
                 assert f"# {key} = " in text, f"{section}.{key} not shown"
             else:
@@ -51,7 +56,7 @@ def test_packaged_file_lists_every_key_with_a_comment(text_fn, top):
 def test_every_field_has_description_unit_and_default():
     for top in (Aircraft, Scenario):
         for info in top.model_fields.values():
-            for name, f in info.annotation.model_fields.items():
+            for name, f in section_class(info.annotation)[0].model_fields.items():
                 assert f.description, name
                 assert "unit" in f.json_schema_extra, name
 

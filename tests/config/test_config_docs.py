@@ -6,7 +6,7 @@ import re
 from pathlib import Path
 
 from tiltwing.config import Aircraft, Scenario, config_reference_markdown
-from tiltwing.config.reference import BEGIN, END
+from tiltwing.config.reference import BEGIN, END, section_class
 
 DOC = Path(__file__).resolve().parents[2] / "docs" / "configuration.md"
 
@@ -22,8 +22,10 @@ def test_reference_lists_every_field_with_unit_default_and_meaning():
     md = config_reference_markdown()
     for top in (Aircraft, Scenario):
         for section, info in top.model_fields.items():
-            block = md.split(f"### [{section}]\n", 1)[1].split("\n### ", 1)[0]
-            for name in info.annotation.model_fields:
+            cls, array = section_class(info.annotation)
+            head = f"### [[{section}]]\n" if array else f"### [{section}]\n"
+            block = md.split(head, 1)[1].split("\n### ", 1)[0]
+            for name in cls.model_fields:
                 row = next(ln for ln in block.splitlines() if ln.startswith(f"| `{name}` |"))
                 cells = [c.strip() for c in re.split(r"(?<!\\)\|", row.strip("|"))]
                 assert len(cells) == 6 and all(cells[i] for i in (1, 2, 4)), row  # unit, default, meaning

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import difflib
 import inspect
+import types
+import typing
 import re
 from dataclasses import dataclass
 from typing import Any
@@ -149,6 +151,11 @@ def _type_name(v: Any) -> str:
 
 
 def _model_class(annotation: Any) -> type[BaseModel] | None:
+    """The section model of a field: the class itself, unwrapped from Optional[...] and tuple[M, ...]."""
+    origin = typing.get_origin(annotation)
+    if origin is typing.Union or origin is types.UnionType or origin is tuple:
+        args = [a for a in typing.get_args(annotation) if a is not type(None) and a is not Ellipsis]
+        return _model_class(args[0]) if len(args) == 1 else None
     if inspect.isclass(annotation) and issubclass(annotation, BaseModel):
         return annotation
     return None

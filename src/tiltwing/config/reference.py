@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import inspect
+import types
 import typing
 from pathlib import Path
 
@@ -61,14 +62,13 @@ def _si_properties(cls: type[BaseModel]) -> dict[str, str]:
     return out
 
 
-def _section_class(annotation) -> tuple[type[BaseModel], bool]:
+def section_class(annotation) -> tuple[type[BaseModel], bool]:
     """The section's model class (Optional unwrapped) and whether it is an array of tables (tuple[M, ...])."""
-    args = [a for a in typing.get_args(annotation) if a is not type(None)] if typing.get_origin(annotation) in (
-        typing.Union, getattr(__import__("types"), "UnionType", typing.Union)) else [annotation]
-    sub = args[0]
-    if typing.get_origin(sub) is tuple:
-        return typing.get_args(sub)[0], True
-    return sub, False
+    if typing.get_origin(annotation) in (typing.Union, types.UnionType):
+        annotation = next(a for a in typing.get_args(annotation) if a is not type(None))
+    if typing.get_origin(annotation) is tuple:
+        return typing.get_args(annotation)[0], True
+    return annotation, False
 
 
 def _section_table(prefix: str, cls: type[BaseModel], array: bool = False) -> list[str]:
@@ -90,7 +90,7 @@ def config_reference_markdown() -> str:
     for title, top in (("Aircraft file", Aircraft), ("Scenario file", Scenario)):
         lines += [f"## {title} ({top.__name__})", ""]
         for name, info in top.model_fields.items():
-            sub, array = _section_class(info.annotation)
+            sub, array = section_class(info.annotation)
             assert inspect.isclass(sub) and issubclass(sub, BaseModel)
             lines += _section_table(name, sub, array)
     return "\n".join(lines).rstrip() + "\n"
