@@ -63,7 +63,7 @@ def numbers(ds) -> None:
     i = np.argmax(t >= 75.0)
     print(f"at 75 s: speed {ds.speed_kt.values[i]:.2f} kt, tilt {ds.tilt.values[i]:.2f} deg, altitude "
           f"{ds.altitude_ft.values[i]:.2f} ft")
-    print(f"peak thrust {float(ds.thrust.max()) / 1e3:.2f} kN at {float(t[int(ds.thrust.argmax())]):.2f} s; "
+    print(f"peak thrust {float(ds.thrust.max()) / 1e3:.2f} kN at {float(t[int(np.argmax(ds.thrust.values))]):.2f} s; "
           f"end: altitude {ds.altitude_ft.values[-1]:.3f} ft, gear force {ds.gear_force_z.values[-1]:.0f} N "
           f"(weight {ds.attrs['weight_N']:.0f} N)")
 
