@@ -101,7 +101,8 @@ def test_a_landing_must_reach_the_ground_and_put_the_collective_down():
 
 
 def test_one_form_of_the_flight_and_the_run_within_it():
-    assert "climb = {end_s = 9.0}: expected left out: [[phases]] is given" in problems({**phases(), "climb": {"end_s": 9.0}})
+    text = problems({**phases(), "climb": {"end_s": 9.0}})
+    assert "climb = {end_s = 9.0}: expected left out: [[phases]] is given" in text
     assert "solver.end_time_s = 31.0: expected <= the end of the last phase, 30 s" in problems(phases(end_time=31.0))
 
 

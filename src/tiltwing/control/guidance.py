@@ -22,7 +22,8 @@ Speed hold, last 10 deg of tilt and cruise (U_c, U_c_dot from the command filter
 Thrust direction (thrust vectoring, the tilt holding the speed while the thrust holds altitude, from a
 back-conversion on; flight_control.tilt_demand): the force both laws ask for, and its angle from the vertical,
 
-    F_x* = M ( U_c_dot + K_u (U_c - u) ) - F_aero,X,   F_z* = M ( g + yc_ddot + K_v (yc_dot - y_dot) + K_p (yc - y) ) - F_aero,Z
+    F_x* = M ( U_c_dot + K_u (U_c - u) ) - F_aero,X
+    F_z* = M ( g + yc_ddot + K_v (yc_dot - y_dot) + K_p (yc - y) ) - F_aero,Z
     delta* = atan2(F_x*, F_z*)      (with T* cos(delta) = F_z*, T* sin(delta*) = F_x*)
 
 Blend (C2 in delta): w = S((delta - delta_a)/(delta_b - delta_a)), quintic S, and
