@@ -26,7 +26,8 @@ def flights():
 def test_with_slipstream_and_three_state_inflow_the_flight_meets_table_1(flights):
     sc, _, both = flights
     results = criteria(build_dataset(both), sc)
-    assert len(results) == 5 and all(c.ok for c in results), [c.line() for c in results]
+    # the five phases' own criteria: on the gear, lift-off, hover altitude and speed, conversion altitude, tilt, speed
+    assert len(results) == 7 and all(c.ok for c in results), [c.line() for c in results]
 
 
 def test_the_immersed_wing_stays_below_stall_through_the_conversion(flights):
