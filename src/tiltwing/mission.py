@@ -72,9 +72,9 @@ class Criterion:
     miss: float = 0.0  #: by how much it missed (in the criterion's unit), 0 when met
 
     def line(self) -> str:
-        where = f"{self.phase}: " if self.phase else ""
+        where = f", {self.phase}" if self.phase else ""
         by = f", missed by {self.miss:.3g}" if not self.ok and self.miss > 0 else ""
-        return f"{'met' if self.ok else 'NOT MET'}: {where}{self.name} = {self.value:.6g} ({self.target}{by})"
+        return f"{'met' if self.ok else 'NOT MET'}: {self.name} = {self.value:.6g} ({self.target}{by}){where}"
 
 
 def _tol(p, field, default):
@@ -87,90 +87,98 @@ def _bound(name, value, limit, target, phase):
     return Criterion(name, value, target, value <= limit, phase, max(0.0, value - limit))
 
 
+def _near(name, value, target, tol, unit, phase):
+    """|value - target| <= tol."""
+    err = abs(value - target)
+    return Criterion(name, value, f"{target:g} +- {tol:g} {unit}", err <= tol, phase, max(0.0, err - tol))
+
+
 def criteria(ds, scenario) -> list[Criterion]:
     """The criteria of every phase reached (module docstring) of a results dataset flown with ``scenario``."""
+    out: list[Criterion] = []
+    for s in scenario.segments:
+        out += _phase_criteria(ds, s, scenario.altitude_hold_until_deg)
+    return out
+
+
+def _phase_criteria(ds, s, hold_deg) -> list[Criterion]:
+    """The criteria of one phase (config.phases.Segment s) that the run reached."""
     from .config import DEG, FT, KT
 
     t = ds.time.values
     alt_ft, tilt, spd = ds.altitude_ft.values, ds.tilt.values, ds.speed_kt.values
-    hold_deg = scenario.altitude_hold_until_deg
     out: list[Criterion] = []
     end = t[-1] + 1e-9
 
     def at(v, tt):
         return float(np.interp(tt, t, v))
 
-    for s in scenario.segments:
-        p, k, lab = s.phase, s.kind, s.label
-        inside = (t >= s.t0) & (t <= s.t1)
-        reached = end >= s.t1
-        h_ft, U_kt, d_deg = s.h1 / FT, s.speed / KT, s.d1 / DEG
-        a_tol = _tol(p, "altitude_tol_ft", None)
-        v_tol = _tol(p, "speed_tol_kt", SPEED_TOL_KT)
-        if k == "spin_up" and inside.any():
-            dev = float(np.abs(ds.altitude.values[inside]).max())
-            out.append(_bound("ground_altitude_m", dev, LIFT_OFF_ALTITUDE_M,
-                              f"<= {LIFT_OFF_ALTITUDE_M:g} m: on the gear", lab))
-        elif k == "climb":
-            if s.h0 == 0.0:
-                if end < s.t0 + LIFT_OFF_WINDOW_S:
-                    continue
-                above = inside & (ds.altitude.values > LIFT_OFF_ALTITUDE_M)
-                up = float(t[np.argmax(above)]) if above.any() else np.inf
-                late = up - (s.t0 + LIFT_OFF_WINDOW_S)
-                out.append(Criterion("lift_off_s", up, f"in [{s.t0:g}, {s.t0 + LIFT_OFF_WINDOW_S:g}] s",
-                                     s.t0 <= up <= s.t0 + LIFT_OFF_WINDOW_S, lab, max(late, 0.0)))
-            elif reached:
-                tol = _tol(p, "altitude_tol_ft", HOVER_TOL_FT)
-                dev = abs(at(alt_ft, s.t1) - h_ft)
-                out.append(_bound("climb_altitude_error_ft", dev, tol, f"<= {tol:g} ft from {h_ft:g} ft", lab))
-        elif k == "hover" and inside.any():
-            tol = a_tol if a_tol is not None else HOVER_TOL_FT
-            dev = float(np.abs(alt_ft[inside] - h_ft).max())
-            out.append(_bound("hover_altitude_error_ft", dev, tol, f"<= {tol:g} ft from {h_ft:g} ft", lab))
-            dv = float(np.abs(spd[inside]).max())
-            out.append(_bound("hover_speed_kt", dv, v_tol, f"<= {v_tol:g} kt", lab))
-        elif k == "conversion":
-            hold = inside & (tilt <= hold_deg)
-            if hold.any():
-                tol = a_tol if a_tol is not None else HOLD_TOL_FT
-                dev = float(np.abs(alt_ft[hold] - h_ft).max())
-                out.append(_bound("conversion_altitude_error_ft", dev, tol, f"<= {tol:g} ft from {h_ft:g} ft "
-                                  f"while tilt <= {hold_deg:g} deg", lab))
-            if reached:
-                tol = _tol(p, "tilt_tol_deg", TILT_TOL_DEG)
-                d = at(tilt, s.t1)
-                out.append(Criterion("tilt_at_conversion_end_deg", d, f"{d_deg:g} +- {tol:g} deg",
-                                     abs(d - d_deg) <= tol, lab, max(0.0, abs(d - d_deg) - tol)))
-        elif k in ("cruise", "acceleration", "deceleration") and reached:
-            v = at(spd, s.t1)
-            name = "final_speed_kt" if k == "cruise" else f"{k}_speed_kt"
-            out.append(Criterion(name, v, f"{U_kt:g} +- {v_tol:g} kt", abs(v - U_kt) <= v_tol, lab,
-                                 max(0.0, abs(v - U_kt) - v_tol)))
-        elif k == "back_conversion" and reached:
-            tol = _tol(p, "tilt_tol_deg", BACK_TILT_TOL_DEG)
+    p, k, lab = s.phase, s.kind, s.label
+    inside = (t >= s.t0) & (t <= s.t1)
+    reached = end >= s.t1
+    h_ft, U_kt, d_deg = s.h1 / FT, s.speed / KT, s.d1 / DEG
+    a_tol = _tol(p, "altitude_tol_ft", None)
+    v_tol = _tol(p, "speed_tol_kt", SPEED_TOL_KT)
+    if k == "spin_up" and inside.any():
+        dev = float(np.abs(ds.altitude.values[inside]).max())
+        out.append(_bound("ground_altitude_m", dev, LIFT_OFF_ALTITUDE_M,
+                          f"<= {LIFT_OFF_ALTITUDE_M:g} m: on the gear", lab))
+    elif k == "climb":
+        if s.h0 == 0.0:
+            if end < s.t0 + LIFT_OFF_WINDOW_S:
+                return out
+            above = inside & (ds.altitude.values > LIFT_OFF_ALTITUDE_M)
+            up = float(t[np.argmax(above)]) if above.any() else np.inf
+            late = up - (s.t0 + LIFT_OFF_WINDOW_S)
+            out.append(Criterion("lift_off_s", up, f"in [{s.t0:g}, {s.t0 + LIFT_OFF_WINDOW_S:g}] s",
+                                 s.t0 <= up <= s.t0 + LIFT_OFF_WINDOW_S, lab, max(late, 0.0)))
+        elif reached:
+            tol = _tol(p, "altitude_tol_ft", HOVER_TOL_FT)
+            dev = abs(at(alt_ft, s.t1) - h_ft)
+            out.append(_bound("climb_altitude_error_ft", dev, tol, f"<= {tol:g} ft from {h_ft:g} ft", lab))
+    elif k == "hover" and inside.any():
+        tol = a_tol if a_tol is not None else HOVER_TOL_FT
+        dev = float(np.abs(alt_ft[inside] - h_ft).max())
+        out.append(_bound("hover_altitude_error_ft", dev, tol, f"<= {tol:g} ft from {h_ft:g} ft", lab))
+        dv = float(np.abs(spd[inside]).max())
+        out.append(_bound("hover_speed_kt", dv, v_tol, f"<= {v_tol:g} kt", lab))
+    elif k == "conversion":
+        hold = inside & (tilt <= hold_deg)
+        if hold.any():
+            tol = a_tol if a_tol is not None else HOLD_TOL_FT
+            dev = float(np.abs(alt_ft[hold] - h_ft).max())
+            out.append(_bound("conversion_altitude_error_ft", dev, tol, f"<= {tol:g} ft from {h_ft:g} ft "
+                              f"while tilt <= {hold_deg:g} deg", lab))
+        if reached:
+            tol = _tol(p, "tilt_tol_deg", TILT_TOL_DEG)
             d = at(tilt, s.t1)
-            out.append(Criterion("tilt_at_back_conversion_end_deg", d, f"{d_deg:g} +- {tol:g} deg",
-                                 abs(d - d_deg) <= tol, lab, max(0.0, abs(d - d_deg) - tol)))
-        elif k == "descent" and reached:
+            out.append(_near("tilt_at_conversion_end_deg", d, d_deg, tol, "deg", lab))
+    elif k in ("cruise", "acceleration", "deceleration") and reached:
+        v = at(spd, s.t1)
+        name = "final_speed_kt" if k == "cruise" else f"{k}_speed_kt"
+        out.append(_near(name, v, U_kt, v_tol, "kt", lab))
+    elif k == "back_conversion" and reached:
+        tol = _tol(p, "tilt_tol_deg", BACK_TILT_TOL_DEG)
+        d = at(tilt, s.t1)
+        out.append(_near("tilt_at_back_conversion_end_deg", d, d_deg, tol, "deg", lab))
+    elif k == "descent" and reached:
+        tol = a_tol if a_tol is not None else HOVER_TOL_FT
+        dev = abs(at(alt_ft, s.t1) - h_ft)
+        out.append(_bound("descent_altitude_error_ft", dev, tol, f"<= {tol:g} ft from {h_ft:g} ft", lab))
+    elif k == "landing" and reached:
+        tol = a_tol if a_tol is not None else LANDED_TOL_FT
+        h = abs(at(alt_ft, s.t1))
+        out.append(_bound("landed_altitude_ft", h, tol, f"<= {tol:g} ft: on the gear", lab))
+        v = abs(at(spd, s.t1))
+        out.append(_bound("landed_speed_kt", v, v_tol, f"<= {v_tol:g} kt", lab))
+    elif k == "hold" and reached and s.flying:
+        if d_deg <= hold_deg:
             tol = a_tol if a_tol is not None else HOVER_TOL_FT
             dev = abs(at(alt_ft, s.t1) - h_ft)
-            out.append(_bound("descent_altitude_error_ft", dev, tol, f"<= {tol:g} ft from {h_ft:g} ft", lab))
-        elif k == "landing" and reached:
-            tol = a_tol if a_tol is not None else LANDED_TOL_FT
-            h = abs(at(alt_ft, s.t1))
-            out.append(_bound("landed_altitude_ft", h, tol, f"<= {tol:g} ft: on the gear", lab))
-            v = abs(at(spd, s.t1))
-            out.append(_bound("landed_speed_kt", v, v_tol, f"<= {v_tol:g} kt", lab))
-        elif k == "hold" and reached and s.flying:
-            if d_deg <= hold_deg:
-                tol = a_tol if a_tol is not None else HOVER_TOL_FT
-                dev = abs(at(alt_ft, s.t1) - h_ft)
-                out.append(_bound("hold_altitude_error_ft", dev, tol, f"<= {tol:g} ft from {h_ft:g} ft", lab))
-            if s.speed > 0.0 or s.speed_by_tilt:
-                v = at(spd, s.t1)
-                out.append(Criterion("hold_speed_kt", v, f"{U_kt:g} +- {v_tol:g} kt", abs(v - U_kt) <= v_tol,
-                                     lab, max(0.0, abs(v - U_kt) - v_tol)))
+            out.append(_bound("hold_altitude_error_ft", dev, tol, f"<= {tol:g} ft from {h_ft:g} ft", lab))
+        if s.speed > 0.0 or s.speed_by_tilt:
+            v = at(spd, s.t1)
+            out.append(_near("hold_speed_kt", v, U_kt, v_tol, "kt", lab))
     return out
 
 

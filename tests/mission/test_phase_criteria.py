@@ -49,7 +49,7 @@ def test_a_landing_left_in_the_air_names_the_phase_and_the_miss(round_trip):
     missed = [c for c in criteria(ds, sc) if not c.ok]
     assert [c.phase for c in missed] == ["phase 8 (landing)"]
     assert missed[0].name == "landed_altitude_ft" and missed[0].miss == pytest.approx(1.5, abs=1e-9)
-    assert "NOT MET: phase 8 (landing): landed_altitude_ft = 2 (<= 0.5 ft: on the gear, missed by 1.5)" == \
+    assert "NOT MET: landed_altitude_ft = 2 (<= 0.5 ft: on the gear, missed by 1.5), phase 8 (landing)" == \
         missed[0].line()
 
 

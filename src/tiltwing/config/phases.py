@@ -218,34 +218,8 @@ def segments(phases: tuple[Phase, ...], hold_until_deg: float, rotor_held: bool 
             h = p.altitude_ft * FT
             flying = True
         elif k in ("conversion", "back_conversion"):
-            d = (p.tilt_deg if p.tilt_deg is not None else 0.0) * DEG
-            U = (p.speed_kt if p.speed_kt is not None else 0.0) * KT
-            up = k == "conversion"
-            if (d <= d0) if up else (d >= d0):
-                bad(i, "tilt_deg", d / DEG, f"{'>' if up else '<'} the tilt before, {d0 / DEG:g} deg", k)
-            if 2.0 * blend > T:
-                bad(i, "ramp_blend_s", blend, f"<= half the phase's duration, {T / 2:g} s", k)
-            if up and d / DEG < speed_tilt_deg:
-                bad(i, "tilt_deg", d / DEG, f">= controller.altitude_hold_until_deg + {LAW_BLEND_DEG:g} = "
-                    f"{speed_tilt_deg:g} deg: a conversion ends in speed hold, the wing tilted", k)
-            if up and U <= 0.0:
-                bad(i, "speed_kt", U / KT, "> 0 kt: a conversion flies forward", k)
-            if not up and d0 / DEG < speed_tilt_deg:
-                bad(i, "kind", k, f"a tilt before >= {speed_tilt_deg:g} deg (a back_conversion starts in speed "
-                    f"hold; the tilt before is {d0 / DEG:g} deg)", k)
-            if not up and U > U0:
-                bad(i, "speed_kt", U / KT, f"<= the speed before, {U0 / KT:g} kt (a back_conversion slows down)", k)
-            if up and p.knee_s is not None:
-                d_knee = (p.knee_tilt_deg if p.knee_tilt_deg is not None else hold_until_deg) * DEG
-                t_knee = p.knee_s
-                if not t0 < p.knee_s < t1:
-                    bad(i, "knee_s", p.knee_s, f"between start_s = {t0:g} s and end_s = {t1:g} s", k)
-                if not d0 < d_knee < d:
-                    bad(i, "knee_tilt_deg", d_knee / DEG, f"between the start and end tilts ({d0 / DEG:g}, "
-                        f"{d / DEG:g}) deg", k)
-            elif p.knee_tilt_deg is not None:
-                bad(i, "knee_tilt_deg", p.knee_tilt_deg, "only with knee_s", k)
-            speed_by_tilt = not up
+            d, U, t_knee, d_knee = _tilt_phase(i, p, bad, t0, t1, blend, d0, U0, hold_until_deg)
+            speed_by_tilt = k == "back_conversion"
         elif k in ("cruise", "acceleration", "deceleration"):
             if p.speed_kt is not None:
                 U = p.speed_kt * KT
@@ -259,31 +233,7 @@ def segments(phases: tuple[Phase, ...], hold_until_deg: float, rotor_held: bool 
             if U <= 0.0:
                 bad(i, "speed_kt", U / KT, "> 0 kt: with the wing tilted the aircraft flies on its wing", k)
         elif k in ("hover", "descent", "landing"):
-            if d / DEG > min(hold_until_deg, HOVER_TILT_MAX_DEG):
-                bad(i, "kind", k, f"a tilt <= {min(hold_until_deg, HOVER_TILT_MAX_DEG):g} deg (helicopter mode; "
-                    f"the tilt is {d / DEG:g} deg: fly a back_conversion first)", k)
-            if U != 0.0:
-                bad(i, "kind", k, f"a speed target 0 (it is {U / KT:g} kt: fly a back_conversion to 0 kt first)", k)
-            if h <= 0.0:
-                bad(i, "kind", k, "the aircraft in the air (fly a climb first)", k)
-            if k == "descent":
-                if not 0.0 < p.altitude_ft * FT < h:
-                    bad(i, "altitude_ft", p.altitude_ft, f"in (0, {h / FT:g}) ft, below the altitude before and "
-                        "above the ground (land with a landing phase)", k)
-                if 2.0 * blend > T:
-                    bad(i, "ramp_blend_s", blend, f"<= half the phase's duration, {T / 2:g} s", k)
-                h = p.altitude_ft * FT
-            elif k == "landing":
-                rate = (p.rate_ft_s if p.rate_ft_s is not None else 3.0) * FT
-                t_down = p.collective_down_s if p.collective_down_s is not None else 1.0
-                t_contact = t0 + h / rate + blend
-                if t_contact + t_down > t1 + TIME_EPS_S:
-                    bad(i, "end_s", t1, f">= {t_contact + t_down:g} s: the approach from {h / FT:g} ft at "
-                        f"{rate / FT:g} ft/s (with {blend:g} s smooth ends) and {t_down:g} s to put the "
-                        "collective down", k)
-                h = 0.0
-        if k != "spin_up" and not flying and not rotor_held and omega <= 0.0:
-            bad(i, "kind", k, "a spin_up before", k)
+            h, t_contact, t_down = _vertical_phase(i, p, bad, t0, t1, blend, h, d, U, hold_until_deg)
         out.append(Segment(i, k, t0, t1, h0, h, d0, d, t_knee, d_knee, blend, U, a_max,
                            flying and k != "spin_up", speed_by_tilt and k not in ("conversion",), t_contact,
                            t_down, omega, t_ramp, p))
@@ -293,3 +243,67 @@ def segments(phases: tuple[Phase, ...], hold_until_deg: float, rotor_held: bool 
     if problems:
         raise fail(*problems)
     return out
+
+
+def _tilt_phase(i, p, bad, t0, t1, blend, d0, U0, hold_until_deg):
+    """A conversion or back-conversion checked: (tilt, speed target, knee time, knee tilt) at its end."""
+    k, T, speed_tilt_deg = p.kind, t1 - t0, hold_until_deg + LAW_BLEND_DEG
+    t_knee, d_knee = -1.0, 0.0
+    d = (p.tilt_deg if p.tilt_deg is not None else 0.0) * DEG
+    U = (p.speed_kt if p.speed_kt is not None else 0.0) * KT
+    up = k == "conversion"
+    if (d <= d0) if up else (d >= d0):
+        bad(i, "tilt_deg", d / DEG, f"{'>' if up else '<'} the tilt before, {d0 / DEG:g} deg", k)
+    if 2.0 * blend > T:
+        bad(i, "ramp_blend_s", blend, f"<= half the phase's duration, {T / 2:g} s", k)
+    if up and d / DEG < speed_tilt_deg:
+        bad(i, "tilt_deg", d / DEG, f">= controller.altitude_hold_until_deg + {LAW_BLEND_DEG:g} = "
+            f"{speed_tilt_deg:g} deg: a conversion ends in speed hold, the wing tilted", k)
+    if up and U <= 0.0:
+        bad(i, "speed_kt", U / KT, "> 0 kt: a conversion flies forward", k)
+    if not up and d0 / DEG < speed_tilt_deg:
+        bad(i, "kind", k, f"a tilt before >= {speed_tilt_deg:g} deg (a back_conversion starts in speed "
+            f"hold; the tilt before is {d0 / DEG:g} deg)", k)
+    if not up and U > U0:
+        bad(i, "speed_kt", U / KT, f"<= the speed before, {U0 / KT:g} kt (a back_conversion slows down)", k)
+    if up and p.knee_s is not None:
+        d_knee = (p.knee_tilt_deg if p.knee_tilt_deg is not None else hold_until_deg) * DEG
+        t_knee = p.knee_s
+        if not t0 < p.knee_s < t1:
+            bad(i, "knee_s", p.knee_s, f"between start_s = {t0:g} s and end_s = {t1:g} s", k)
+        if not d0 < d_knee < d:
+            bad(i, "knee_tilt_deg", d_knee / DEG, f"between the start and end tilts ({d0 / DEG:g}, "
+                f"{d / DEG:g}) deg", k)
+    elif p.knee_tilt_deg is not None:
+        bad(i, "knee_tilt_deg", p.knee_tilt_deg, "only with knee_s", k)
+    return d, U, t_knee, d_knee
+
+
+def _vertical_phase(i, p, bad, t0, t1, blend, h, d, U, hold_until_deg):
+    """A hover, descent or landing checked: (altitude command at its end, contact time, collective-down time)."""
+    k, T = p.kind, t1 - t0
+    t_contact, t_down = -1.0, 0.0
+    if d / DEG > min(hold_until_deg, HOVER_TILT_MAX_DEG):
+        bad(i, "kind", k, f"a tilt <= {min(hold_until_deg, HOVER_TILT_MAX_DEG):g} deg (helicopter mode; "
+            f"the tilt is {d / DEG:g} deg: fly a back_conversion first)", k)
+    if U != 0.0:
+        bad(i, "kind", k, f"a speed target 0 (it is {U / KT:g} kt: fly a back_conversion to 0 kt first)", k)
+    if h <= 0.0:
+        bad(i, "kind", k, "the aircraft in the air (fly a climb first)", k)
+    if k == "descent":
+        if not 0.0 < p.altitude_ft * FT < h:
+            bad(i, "altitude_ft", p.altitude_ft, f"in (0, {h / FT:g}) ft, below the altitude before and "
+                "above the ground (land with a landing phase)", k)
+        if 2.0 * blend > T:
+            bad(i, "ramp_blend_s", blend, f"<= half the phase's duration, {T / 2:g} s", k)
+        h = p.altitude_ft * FT
+    elif k == "landing":
+        rate = (p.rate_ft_s if p.rate_ft_s is not None else 3.0) * FT
+        t_down = p.collective_down_s if p.collective_down_s is not None else 1.0
+        t_contact = t0 + h / rate + blend
+        if t_contact + t_down > t1 + TIME_EPS_S:
+            bad(i, "end_s", t1, f">= {t_contact + t_down:g} s: the approach from {h / FT:g} ft at "
+                f"{rate / FT:g} ft/s (with {blend:g} s smooth ends) and {t_down:g} s to put the "
+                "collective down", k)
+        h = 0.0
+    return h, t_contact, t_down
