@@ -18,7 +18,7 @@ must achieve, with a tolerance it may set (altitude_tol_ft, speed_tol_kt, tilt_t
                      hold) within their tolerances at the phase end
 
 A criterion is judged only when the run reached its phase (the end of the phase for the end checks; the part
-flown for the whole-phase checks); a 3 s test flight is judged on nothing. A missed criterion names its phase
+flown for the whole-phase checks); a 3 s test flight is judged on its spin-up alone. A missed criterion names its phase
 (index and kind), the value, the target and by how much it missed. The command line exits with code 4
 (EXIT_MISSED) when one is not met, and ``tiltwing.simulate`` raises ``tiltwing.ManoeuvreMissed``
 (docs/reliability.md).
