@@ -6,8 +6,6 @@ import math
 import pickle
 import tomllib
 
-import typing
-
 import pytest
 from pydantic import ValidationError
 
@@ -26,6 +24,7 @@ from tiltwing.config import (
     scenario_from_dict,
     thrust_limit_N,
 )
+from tiltwing.config.reference import section_class
 
 
 def test_packaged_defaults_equal_builtin_defaults():
@@ -39,11 +38,13 @@ def test_packaged_file_lists_every_key_with_a_comment(text_fn, top):
     text = text_fn()
     data = tomllib.loads(text)
     for section, info in top.model_fields.items():
-        if typing.get_origin(info.annotation) is tuple:  # an array of tables, none by default: shown commented out
-            assert f"# [[{section}]]" in text, f"[[{section}]] not shown"
-            assert all(f"# {key} = " in text for key in typing.get_args(info.annotation)[0].model_fields)
+        cls, array = section_class(info.annotation)
+        if array:  # [[phases]] (shown in data/round_trip.toml), [[rotors]] (none by default: commented out)
+            assert f"[[{section}]]" in text, f"[[{section}]] not mentioned"
+            if f"# [[{section}]]" in text:
+                assert all(f"# {key} = " in text for key in cls.model_fields), f"[[{section}]] keys not shown"
             continue
-        for key, field in info.annotation.model_fields.items():
+        for key, field in cls.model_fields.items():
             if field.default is None:  # optional, derived when absent: shown commented out
                 assert f"# {key} = " in text, f"{section}.{key} not shown"
             else:
@@ -57,9 +58,7 @@ def test_packaged_file_lists_every_key_with_a_comment(text_fn, top):
 def test_every_field_has_description_unit_and_default():
     for top in (Aircraft, Scenario):
         for info in top.model_fields.values():
-            sub = info.annotation
-            sub = typing.get_args(sub)[0] if typing.get_origin(sub) is tuple else sub
-            for name, f in sub.model_fields.items():
+            for name, f in section_class(info.annotation)[0].model_fields.items():
                 assert f.description, name
                 assert "unit" in f.json_schema_extra, name
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import inspect
+import types
 import typing
 from pathlib import Path
 
@@ -61,9 +62,17 @@ def _si_properties(cls: type[BaseModel]) -> dict[str, str]:
     return out
 
 
+def section_class(annotation) -> tuple[type[BaseModel], bool]:
+    """The section's model class (Optional unwrapped) and whether it is an array of tables (tuple[M, ...])."""
+    if typing.get_origin(annotation) in (typing.Union, types.UnionType):
+        annotation = next(a for a in typing.get_args(annotation) if a is not type(None))
+    if typing.get_origin(annotation) is tuple:
+        return typing.get_args(annotation)[0], True
+    return annotation, False
+
+
 def _section_table(prefix: str, cls: type[BaseModel], array: bool = False) -> list[str]:
-    head = f"[[{prefix}]]" if array else f"[{prefix}]"
-    lines = [f"### {head}", "", (inspect.getdoc(cls) or "").splitlines()[0], "",
+    lines = [f"### [[{prefix}]]" if array else f"### [{prefix}]", "", (inspect.getdoc(cls) or "").splitlines()[0], "",
              "| key | unit | default | limits | meaning | SI property |", "|---|---|---|---|---|---|"]
     si = _si_properties(cls)
     for name, info in cls.model_fields.items():
@@ -81,9 +90,7 @@ def config_reference_markdown() -> str:
     for title, top in (("Aircraft file", Aircraft), ("Scenario file", Scenario)):
         lines += [f"## {title} ({top.__name__})", ""]
         for name, info in top.model_fields.items():
-            sub, array = info.annotation, False
-            if typing.get_origin(sub) is tuple:  # an array of tables, [[name]]
-                sub, array = typing.get_args(sub)[0], True
+            sub, array = section_class(info.annotation)
             assert inspect.isclass(sub) and issubclass(sub, BaseModel)
             lines += _section_table(name, sub, array)
     return "\n".join(lines).rstrip() + "\n"
