@@ -4,11 +4,9 @@ phase criteria quoted in docs/mission.md ("The round trip").
     .venv/bin/python scripts/round_trip_media.py                       # fly data/round_trip.toml, then draw
     .venv/bin/python scripts/round_trip_media.py --nc out/results.nc   # draw from a results file
 
-The same as ``tiltwing fly --scenario round_trip --aircraft gear.toml --out out && tiltwing plot
-out/results.nc --out docs/figures/round_trip``, plus the criteria (tiltwing.mission.criteria) printed one per
-line and the numbers quoted in docs/mission.md. gear.toml is the packaged aircraft with the landing gear's
-brake spring made negligible (``[landing_gear] stiffness_x_N_per_m = 1e-3``): the plant anchors that spring at
-the take-off point (structure.py), which a landing 3 km further on cannot meet.
+The same as ``tiltwing fly --scenario round_trip --out out && tiltwing plot out/results.nc --out
+docs/figures/round_trip``, plus the criteria (tiltwing.mission.criteria) printed one per line and the numbers
+quoted in docs/mission.md.
 """
 
 from __future__ import annotations
@@ -34,9 +32,7 @@ def main(argv=None) -> int:
     with tempfile.TemporaryDirectory() as tmp:
         nc = Path(args.nc) if args.nc else Path(tmp) / "results.nc"
         if not args.nc:
-            gear = Path(tmp) / "gear.toml"
-            gear.write_text("[landing_gear]\nstiffness_x_N_per_m = 1e-3\n")
-            code = cli(["fly", "--scenario", "round_trip", "--aircraft", str(gear), "--out", tmp, "--quiet",
+            code = cli(["fly", "--scenario", "round_trip", "--out", tmp, "--quiet",
                         "--no-plots", "--overwrite"])
             if code:
                 return code

@@ -7,7 +7,8 @@ namedtuple of ints and int arrays, the compiled face of the layout), Python read
 
 State vector (blocks in this order, offsets from the declared sizes):
 
-    y = [ q (n_q) | qdot (n_q) | aero (n_b n_p 8) | inflow (n_r x (1 or 3)) | control (2) | wing_aero ((1 + n_r) x 8) ]
+    y = [ q (n_q) | qdot (n_q) | aero (n_b n_p 8) | inflow (n_r x (1 or 3)) | control (2)
+          | wing_aero ((1 + n_r) x 8) | gear (1) ]
 
     q, qdot   joint coordinates and rates, in the tree's body order (names: x, z, delta, psi, beta_k,
               theta_k, zeta_k; with several rotors psi_r, beta_r_k, ..., multibody/tiltwing_tree.rotor_name);
@@ -22,6 +23,8 @@ State vector (blocks in this order, offsets from the declared sizes):
     wing_aero section states of the wing's parts (free, then the part immersed in rotor r's slipstream),
               N_SECTION_STATES each (the count aero/wing.py declares, wing_aero_states(n_r)); 0 unless
               wing.dynamic_stall is on
+    gear      the landing gear's brake anchor x_a (m; structure.py, GEAR_STATES): where the brake spring is
+              anchored, frozen on the ground and carried with the fuselage in the air
 
 Plant inputs u (INPUTS): the accelerations of the driving constraints, rad/s^2 --
 ``collective`` drives every blade's pitch theta_k, ``tilt`` the wing tilt delta, ``rotor`` every rotor's azimuth
@@ -48,6 +51,7 @@ import numpy as np
 from .aero.section import N_SECTION_STATES
 from .aero.wing import wing_aero_states, wing_parts
 from .multibody.tiltwing_tree import rotor_name
+from .structure import GEAR_STATES
 
 BLOCK_DOC = {
     "q": ("joint coordinates (table below)", "m, rad"),
@@ -61,6 +65,8 @@ BLOCK_DOC = {
     "wing_aero": ("section states of the wing's parts, part-major: the free part, then the part in each "
                   "rotor's slipstream, the same 8 states as a blade section's (held at 0 unless wing.dynamic_stall is "
                   "on)", "see aerodynamics.md"),
+    "gear": ("the brake anchor x_a: where the gear's brake spring is anchored (frozen on the ground, carried "
+             "with the fuselage in the air)", "m"),
 }
 
 INPUTS = ("collective", "tilt", "rotor", "cyclic_c", "cyclic_s", "collective_diff")
@@ -115,7 +121,7 @@ Addresses = namedtuple(
      "x", "z", "tilt", "azimuth", "flap", "pitch", "lag",  # coordinates (azimuth: rotor 0's; flap, pitch, lag:
      #                                                       (n_b,) int64, every rotor's blades)
      "drive", "driven",  # (n_q,) int64: input per coordinate (DRIVE_*); 1 where driven or clamped
-     "q", "qdot", "aero", "inflow", "control", "wing_aero", "n_y",  # state block offsets and size
+     "q", "qdot", "aero", "inflow", "control", "wing_aero", "gear", "n_y",  # state block offsets and size
      "n_inflow",  # inflow states per rotor: 1 (uniform) or 3 (three-state Pitt-Peters)
      "hubs", "azimuths", "rotor_blade",  # (n_r,) hub bodies and azimuths; (n_r + 1,) first blade of each rotor
      "rotor_out"],  # offset of the per-rotor outputs in Work.diag
@@ -151,7 +157,7 @@ class Layout:
         nq = len(coordinates)
         sizes = dict(q=nq, qdot=nq, aero=AERO_STATES_PER_POINT * n_blades * n_points,
                      inflow=n_inflow * len(rotor_blades), control=CONTROL_STATES,
-                     wing_aero=wing_aero_states(len(rotor_blades)))
+                     wing_aero=wing_aero_states(len(rotor_blades)), gear=GEAR_STATES)
         blocks, start = {}, 0
         for name, n in sizes.items():
             blocks[name] = slice(start, start + n)
@@ -229,7 +235,7 @@ class Layout:
             pitch=self.blade_coordinates("theta"), lag=self.blade_coordinates("zeta"),
             drive=drive, driven=(drive != DRIVE_FREE).astype(np.int64),
             q=b["q"].start, qdot=b["qdot"].start, aero=b["aero"].start, inflow=b["inflow"].start,
-            control=b["control"].start, wing_aero=b["wing_aero"].start, n_y=n_y, n_inflow=self.n_inflow,
+            control=b["control"].start, wing_aero=b["wing_aero"].start, gear=b["gear"].start, n_y=n_y, n_inflow=self.n_inflow,
             hubs=hubs, azimuths=azimuths,
             rotor_blade=np.concatenate([[0], np.cumsum(self.rotor_blades)]).astype(np.int64),
             rotor_out=N_OUT + self.n_blades)
@@ -250,7 +256,7 @@ class Layout:
                             [f"rotor {r}'s immersed" for r in range(self.n_rotors)])
         for p in parts:
             names += [f"wing aero state {s} of the {p} part" for s in range(N_SECTION_STATES)]
-        return names
+        return names + ["brake anchor x_a"]
 
     def wing_aero_states(self, y: np.ndarray) -> np.ndarray:
         """The wing_aero block of y (..., n_y) as (..., 1 + n_r parts, N_SECTION_STATES), a view."""

@@ -35,6 +35,7 @@ SPEED_FILTER_OMEGA, SPEED_FILTER_ZETA = 2.0, 1.0  # rad/s, 1: the cruise speed-c
 T_MIN_OVER_WEIGHT = 1.5  # the thrust command may go down to -1.5 weight (braking the climb)
 T_BAND_OVER_T_MAX = 0.05  # soft band of the thrust limits
 GEAR_FADE_M = 0.005  # m: brake fade-out over the last 5 mm of gear extension
+GEAR_ANCHOR_S = 0.1  # s: the brake anchor catches up with the fuselage while the gear is partly loaded
 CYCLIC_OMEGA = 60.0  # rad/s: the cyclic pitch tracking law (plant.cyclic_pitch_drive), 1.5 x the rotor speed
 INFLOW_STATE_COUNT = {"uniform": 1, "three_state": 3}
 COLLECTIVE_MODES = {"controller": MODE_FLIGHT, "fixed": MODE_FIXED, "scheduled": MODE_SCHEDULED,
@@ -126,7 +127,7 @@ def structure_group(ac: Aircraft) -> Structure:
 def gear_group(ac: Aircraft) -> Gear:
     g = ac.landing_gear
     return Gear(k_z=g.stiffness_z_N_per_m, c_z=g.damping_z_N_s_per_m, k_x=g.stiffness_x_N_per_m,
-                c_x=g.damping_x_N_s_per_m, p_ref=GEAR_FADE_M, x0=0.0)
+                c_x=g.damping_x_N_s_per_m, p_ref=GEAR_FADE_M, tau_anchor=GEAR_ANCHOR_S)
 
 
 def schedule_group(sc: Scenario) -> Schedule:
@@ -203,6 +204,7 @@ def initial_state(m: Model, layout: Layout, ac: Aircraft, sc: Scenario) -> np.nd
     flap = np.tile(np.array(rig.initial_flap_deg or [0.0] * layout.rotor_blades[0]) * DEG, nr)[:layout.n_blades]
     lag = np.tile(np.array(rig.initial_lag_deg or [0.0] * layout.rotor_blades[0]) * DEG, nr)[:layout.n_blades]
     q[a.flap], q[a.lag], q[a.pitch] = flap, lag, initial_collective(m)
+    y[a.gear] = q[a.x]  # the brakes hold the aircraft where it stands
     if m.schedule.rotor_held:
         qd[a.azimuths] = m.schedule.omega_f
     # the cyclic reference of plant.cyclic_pitch_drive at psi = 0 (the blades start on it), rotor by rotor

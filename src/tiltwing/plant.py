@@ -46,7 +46,7 @@ from .inflow.pitt_peters import inflow_rate
 from .inflow.three_state import three_state_rate
 from .layout import AERO_STATES_PER_POINT as NS, IN, N_ROTOR_OUT, OUT, PITCH_LINK_OUT, ROUT
 from .multibody import kernels as mb
-from .structure import flap_stop_moment, gear_forces, lag_damper_moment
+from .structure import brake_anchor_rate, flap_stop_moment, gear_forces, lag_damper_moment
 
 NO_FLOW_M_S = 1e-6  # m/s: below this in-plane flow the wake skew and its direction are zero (round-off only)
 
@@ -75,8 +75,9 @@ Fuselage = namedtuple("Fuselage", ["f_x", "f_z"])
 """flat-plate areas along X and Z (m^2)."""
 Structure = namedtuple("Structure", ["c_lag", "k_lag", "beta_droop", "beta_up", "k_stop", "c_stop"])
 """lag damper (N m s/rad) and spring (N m/rad); droop and up stop angles (rad), stiffness and damping."""
-Gear = namedtuple("Gear", ["k_z", "c_z", "k_x", "c_x", "p_ref", "x0"])
-"""gear stiffness and damping along Z and X (N/m, N s/m), brake fade length (m), brake anchor x (m)."""
+Gear = namedtuple("Gear", ["k_z", "c_z", "k_x", "c_x", "p_ref", "tau_anchor"])
+"""gear stiffness and damping along Z and X (N/m, N s/m), brake fade length (m), time constant of the brake
+anchor's catch-up while partly loaded (s; the anchor itself is the state block ``gear``, structure.py)."""
 
 
 @njit(cache=True, _nrt=False)
@@ -456,7 +457,9 @@ def structure_stage(m, w, y):
         iz, ib = a.lag[k], a.flap[k]
         w.q_joint[iz] += lag_damper_moment(q[iz], qd[iz], s.c_lag, s.k_lag)
         w.q_joint[ib] += flap_stop_moment(q[ib], qd[ib], s.beta_droop, s.beta_up, s.k_stop, s.c_stop)
-    Fx, Fz = gear_forces(q[a.x], q[a.z], qd[a.x], qd[a.z], gr.x0, gr.k_z, gr.c_z, gr.k_x, gr.c_x, gr.p_ref)
+    x_a = y[a.gear]  # the brake anchor (structure.py)
+    Fx, Fz = gear_forces(q[a.x], q[a.z], qd[a.x], qd[a.z], x_a, gr.k_z, gr.c_z, gr.k_x, gr.c_x, gr.p_ref)
+    w.ydot[a.gear] = brake_anchor_rate(q[a.x], qd[a.x], q[a.z], x_a, gr.p_ref, gr.tau_anchor)
     w.q_joint[a.x] += Fx
     w.q_joint[a.z] += Fz
     w.diag[OUT.gear_Fx] = Fx
@@ -477,7 +480,7 @@ def plant_loads(m, w, y):
                   OUT.fus_Fx, OUT.fus_Fz, OUT.wing_alpha_slip, OUT.wing_V_slip, OUT.wing_immersed,
                   OUT.slip_velocity):
             g[o] = 0.0
-        for k in range(a.wing_aero, a.n_y):  # the wing_aero block, the last of y
+        for k in range(a.wing_aero, a.gear):  # the wing_aero block
             w.ydot[k] = 0.0
     else:
         wing_stage(m, w, y)

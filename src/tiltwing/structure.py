@@ -11,15 +11,24 @@ Droop and up stops at each flap hinge: one-sided spring-damper, active only in c
 Landing gear under the fuselage: z is the height of the fuselage centre of mass above its height with the
 gear just touching, so the gear deflection is p = -z > 0 in contact:
     Q_z = max(0, k_z p - c_z z_dot)                                                   (N)
-    Q_x = - s (k_x (x - x_0) + c_x x_dot),   s = min(1, p / p_ref)                     (N, brakes)
-The brake spring is anchored at the start position x_0 (the aircraft starts at rest and does not land again
-in the flight); s fades the brake out over the last p_ref of gear extension so that the force is
-continuous at lift-off.
+    Q_x = - s (k_x (x - x_a) + c_x x_dot),   s = min(1, p / p_ref) (0 off the ground)   (N, brakes)
+s fades the brake out over the last p_ref of gear extension so that the force is continuous at lift-off and
+touchdown. The brake spring is anchored where the wheels stand: the anchor x_a is a state (the layout's block
+``gear``, GEAR_STATES), frozen while the gear carries its full load and carried along with the fuselage while
+airborne,
+    dx_a/dt = (1 - s) (x_dot + (x - x_a) / tau_a)                                     (m/s)
+so that the spring is relaxed (x_a = x) at touchdown wherever the aircraft lands, and an aircraft at rest
+from the start (x_a = x_0) is held where it stands. The term (x - x_a)/tau_a removes the lag accumulated
+while partly loaded (tau_a = Gear.tau_anchor, s). Off the ground the anchor is not a load: it is a memory of
+where the wheels will touch.
 """
 
 from __future__ import annotations
 
 from numba import njit
+
+GEAR_STATES = 1
+"""States the landing gear declares (the layout's block ``gear``): the brake anchor x_a (m)."""
 
 
 @njit(cache=True)
@@ -39,14 +48,29 @@ def flap_stop_moment(beta, beta_dot, beta_droop, beta_up, k_stop, c_stop):
 
 
 @njit(cache=True)
-def gear_forces(x, z, x_dot, z_dot, x0, k_z, c_z, k_x, c_x, p_ref):
-    """(Q_x, Q_z) of the landing gear (N)."""
+def gear_load_fraction(z, p_ref):
+    """s = min(1, p / p_ref) of the deflection p = -z; 0 off the ground."""
+    p = -z
+    if p <= 0.0:
+        return 0.0
+    return p / p_ref if p < p_ref else 1.0
+
+
+@njit(cache=True)
+def brake_anchor_rate(x, x_dot, z, x_a, p_ref, tau_a):
+    """dx_a/dt of the brake anchor (m/s): frozen under full load, carried with the fuselage off the ground."""
+    return (1.0 - gear_load_fraction(z, p_ref)) * (x_dot + (x - x_a) / tau_a)
+
+
+@njit(cache=True)
+def gear_forces(x, z, x_dot, z_dot, x_a, k_z, c_z, k_x, c_x, p_ref):
+    """(Q_x, Q_z) of the landing gear (N), the brake spring anchored at x_a (m)."""
     p = -z
     if p <= 0.0:
         return 0.0, 0.0
     fz = k_z * p - c_z * z_dot
     if fz < 0.0:
         fz = 0.0
-    s = p / p_ref if p < p_ref else 1.0
-    fx = -s * (k_x * (x - x0) + c_x * x_dot)
+    s = gear_load_fraction(z, p_ref)
+    fx = -s * (k_x * (x - x_a) + c_x * x_dot)
     return fx, fz

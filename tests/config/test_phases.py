@@ -67,7 +67,7 @@ def test_the_packaged_round_trip_loads_by_name():
     ((2, {"start_s": 10.5}), "phases[2].start_s", "= the end of phase 1 = 10 s (phases contiguous) (phase 2, hover)"),
     ((0, {"kind": "hold", "rotor_speed_rad_s": None, "ramp_s": None}), "phases[0].kind", "'spin_up'"),
     ((1, {"altitude_ft": 0.0}), "phases[1].altitude_ft", "> the altitude before, 0 ft (a climb goes up)"),
-    ((3, {"tilt_deg": 60.0}), "phases[3].tilt_deg", ">= controller.altitude_hold_until_deg + 4 = 79 deg"),
+    ((3, {"tilt_deg": 60.0}), "phases[3].tilt_deg", "> controller.altitude_hold_until_deg = 75 deg, and >= 79 deg"),
     ((3, {"knee_s": 30.0}), "phases[3].knee_s", "between start_s = 12 s and end_s = 26 s"),
     ((2, {"end_s": 9.0}), "phases[2].end_s", "> start_s = 10 s (phase 2, hover)"),
     ((None, dict(kind="hover", end_s=35.0)), "phases[5].kind", "a tilt <= 10 deg (helicopter mode; the tilt is 85"),

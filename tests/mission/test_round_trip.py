@@ -1,10 +1,9 @@
 """The packaged round trip (data/round_trip.toml: take-off, climb, hover, conversion, cruise, back-conversion to
 hover, descent, landing) flown from the command line and from Python meets every phase's targets
-(mission.criteria), and ends at rest on its gear (docs/mission.md, "The round trip").
+(mission.criteria), and ends at rest on its gear (docs/mission.md, "The round trip"), with the packaged aircraft.
 
-The landing gear's brake spring is anchored at the take-off point (structure.py: Q_x = -s k_x (x - x_0); the
-plant assumes the aircraft does not land again), so a landing 3 km further on would meet a 1e9 N spring: the
-flight here uses the packaged aircraft with that spring made negligible (1e-3 N/m, the brakes a damper alone)."""
+The landing gear's brake spring is anchored where the wheels touch (structure.py: the anchor state x_a, carried
+with the fuselage in the air, frozen under load): landing 3 km from the take-off point meets a relaxed spring."""
 
 import numpy as np
 import pytest
@@ -12,18 +11,13 @@ import xarray as xr
 
 from tiltwing import simulate
 from tiltwing.cli import main as cli
-from tiltwing.config import aircraft_from_dict, load_scenario
+from tiltwing.config import KT, load_scenario
 from tiltwing.mission import criteria
-
-GEAR = {"landing_gear": {"stiffness_x_N_per_m": 1e-3}}
-
 
 @pytest.fixture(scope="module")
 def flown(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("round_trip")
-    ac = tmp / "aircraft.toml"
-    ac.write_text("[landing_gear]\nstiffness_x_N_per_m = 1e-3\n")
-    code = cli(["fly", "--scenario", "round_trip", "--aircraft", str(ac), "--out", str(tmp), "--quiet",
+    code = cli(["fly", "--scenario", "round_trip", "--out", str(tmp), "--quiet",
                 "--no-plots", "--overwrite"])
     with xr.open_dataset(tmp / "results.nc") as ds:
         return code, ds.load()
@@ -41,7 +35,7 @@ def test_the_command_line_flies_it_and_meets_every_phase(flown, capsys):
 def test_python_flies_the_same_flight(flown):
     """tiltwing.simulate(scenario="round_trip") from Python: the same records as the command line, bit for bit."""
     _, cli_ds = flown
-    ds = simulate(aircraft_from_dict(GEAR), "round_trip")
+    ds = simulate(scenario="round_trip")
     assert np.array_equal(ds.altitude.values, cli_ds.altitude.values)
     assert np.array_equal(ds.speed_kt.values, cli_ds.speed_kt.values)
 
@@ -56,3 +50,19 @@ def test_it_ends_at_rest_on_its_gear(flown):
     up = (end.gear_force_z + end.rotor_force_z + end.wing_force_z + end.fuselage_force_z).values
     assert np.abs(up / W - 1.0).max() < 0.01
     assert float(end.gear_force_z.min()) > 0.5 * W  # the gear, not the rotor, carries it
+
+
+def test_the_brakes_hold_it_where_it_touched_down(flown):
+    """The brake spring is anchored at touchdown, kilometres from the take-off point: after touchdown the
+    aircraft moves by less than its touchdown speed times the brake's time constant c_x / k_x (0.1 s) plus the
+    spring's stretch under the largest horizontal gear force, and that force stays a small part of the weight."""
+    _, ds = flown
+    on = np.flatnonzero(ds.gear_force_z.values > 0.0)
+    td = on[np.flatnonzero(np.diff(on) > 1)[-1] + 1] if np.any(np.diff(on) > 1) else on[0]
+    x_td = float(ds.x[td])
+    assert x_td > 1000.0  # far from where it took off
+    V_td = abs(float(ds.speed_kt[td])) * KT
+    Fx = float(np.abs(ds.gear_force_x[td:]).max())
+    k_x, c_x = 4.0e5, 4.0e4  # the packaged gear (data/reference_aircraft.toml)
+    assert float(np.abs(ds.x[td:] - x_td).max()) <= V_td * c_x / k_x + Fx / k_x + 0.01
+    assert Fx < 0.2 * ds.attrs["weight_N"]

@@ -25,8 +25,8 @@ def test_blocks_tile_the_state_vector(aircraft):
     assert [s.start for s in lay.blocks.values()] == stops[:-1] and stops[-1] == lay.n_y
     assert len(lay.state_names()) == lay.n_y
     # 16 coordinates, 4 x 8 x 8 section states (aero.section.N_SECTION_STATES), v0, U_c and its rate for the
-    # reference aircraft, then the wing's 2 x 8 section states (aero.wing.wing_aero_states)
-    assert lay.n_y == 2 * 16 + 4 * 8 * 8 + 1 + 2 + 2 * 8
+    # reference aircraft, then the wing's 2 x 8 section states (aero.wing.wing_aero_states) and the brake anchor
+    assert lay.n_y == 2 * 16 + 4 * 8 * 8 + 1 + 2 + 2 * 8 + 1
 
 
 def test_aero_states_are_blade_major(aircraft):
@@ -39,8 +39,8 @@ def test_aero_states_are_blade_major(aircraft):
 
 
 def test_wing_aero_states_are_part_major(aircraft):
-    """Part p (0 free, 1 immersed), state s sits at wing_aero + 8 p + s, the last block of y."""
+    """Part p (0 free, 1 immersed), state s sits at wing_aero + 8 p + s, just before the gear's anchor."""
     lay = build_layout(aircraft, load_scenario())
     y = np.arange(lay.n_y, dtype=float)
     assert lay.wing_aero_states(y)[1, 5] == lay.addr.wing_aero + 8 + 5
-    assert lay.blocks["wing_aero"].stop == lay.n_y
+    assert lay.blocks["wing_aero"].stop == lay.blocks["gear"].start == lay.n_y - 1

@@ -175,7 +175,7 @@ def segments(phases: tuple[Phase, ...], hold_until_deg: float, rotor_held: bool 
     """Resolve and check the list (module docstring); raises the pydantic check error naming phases[i].field."""
     problems: list[tuple[str, object, str]] = []
     out: list[Segment] = []
-    speed_tilt_deg = hold_until_deg + LAW_BLEND_DEG
+    speed_tilt_deg = speed_hold_tilt_deg(phases, hold_until_deg)
     t = 0.0
     h, d, U, a_max = 0.0, 0.0, 0.0, DEFAULT_MAX_ACCELERATION_G * G0
     flying = speed_by_tilt = False
@@ -218,7 +218,7 @@ def segments(phases: tuple[Phase, ...], hold_until_deg: float, rotor_held: bool 
             h = p.altitude_ft * FT
             flying = True
         elif k in ("conversion", "back_conversion"):
-            d, U, t_knee, d_knee = _tilt_phase(i, p, bad, t0, t1, blend, d0, U0, hold_until_deg)
+            d, U, t_knee, d_knee = _tilt_phase(i, p, bad, t0, t1, blend, d0, U0, hold_until_deg, speed_tilt_deg)
             speed_by_tilt = k == "back_conversion"
         elif k in ("cruise", "acceleration", "deceleration"):
             if p.speed_kt is not None:
@@ -245,9 +245,16 @@ def segments(phases: tuple[Phase, ...], hold_until_deg: float, rotor_held: bool 
     return out
 
 
-def _tilt_phase(i, p, bad, t0, t1, blend, d0, U0, hold_until_deg):
+def speed_hold_tilt_deg(phases, hold_until_deg: float) -> float:
+    """The tilt at which the thrust law holds the speed alone (deg): hold_until + LAW_BLEND_DEG, or the
+    flight's highest tilt if that is lower but beyond hold_until (the blend then ends there; model.py)."""
+    top = max([p.tilt_deg for p in phases if p.tilt_deg is not None], default=0.0)
+    return min(hold_until_deg + LAW_BLEND_DEG, top) if top > hold_until_deg else hold_until_deg + LAW_BLEND_DEG
+
+
+def _tilt_phase(i, p, bad, t0, t1, blend, d0, U0, hold_until_deg, speed_tilt_deg):
     """A conversion or back-conversion checked: (tilt, speed target, knee time, knee tilt) at its end."""
-    k, T, speed_tilt_deg = p.kind, t1 - t0, hold_until_deg + LAW_BLEND_DEG
+    k, T = p.kind, t1 - t0
     t_knee, d_knee = -1.0, 0.0
     d = (p.tilt_deg if p.tilt_deg is not None else 0.0) * DEG
     U = (p.speed_kt if p.speed_kt is not None else 0.0) * KT
@@ -257,8 +264,9 @@ def _tilt_phase(i, p, bad, t0, t1, blend, d0, U0, hold_until_deg):
     if 2.0 * blend > T:
         bad(i, "ramp_blend_s", blend, f"<= half the phase's duration, {T / 2:g} s", k)
     if up and d / DEG < speed_tilt_deg:
-        bad(i, "tilt_deg", d / DEG, f">= controller.altitude_hold_until_deg + {LAW_BLEND_DEG:g} = "
-            f"{speed_tilt_deg:g} deg: a conversion ends in speed hold, the wing tilted", k)
+        bad(i, "tilt_deg", d / DEG, f"> controller.altitude_hold_until_deg = {hold_until_deg:g} deg, and >= "
+            f"{speed_tilt_deg:g} deg (that + {LAW_BLEND_DEG:g}, or the flight's highest tilt): a conversion "
+            "ends in speed hold, the wing tilted", k)
     if up and U <= 0.0:
         bad(i, "speed_kt", U / KT, "> 0 kt: a conversion flies forward", k)
     if not up and d0 / DEG < speed_tilt_deg:
