@@ -99,13 +99,14 @@ def march(rig: Rig, y: np.ndarray, n_rev: int, record: bool = False):
     empty = (np.zeros(0), np.zeros((0, lay.n_y)), np.zeros((0, lay.n_diag)),
              np.zeros((0, lay.n_blades, lay.n_points, 8)))
     if n_rev > 1 or not record:
-        _, _, status = advance(m, w, y, h, n * (n_rev - 1 if record else n_rev), 1, 0, *empty, 0)
+        n_steps = n * (n_rev - 1 if record else n_rev)
+        _, _, status = advance(m, w, y, h, n_steps, 1, 0, np.zeros(0), *empty, 0)  # no breaks: a steady rig
         _check(status)
     if not record:
         return None
     rec = (np.zeros(n), np.zeros((n, lay.n_y)), np.zeros((n, lay.n_diag)),
            np.zeros((n, lay.n_blades, lay.n_points, 8)))
-    _, _, status = advance(m, w, y, h, n, 1, 0, *rec, 0)
+    _, _, status = advance(m, w, y, h, n, 1, 0, np.zeros(0), *rec, 0)
     _check(status)
     return rec[1], rec[2]
 

@@ -18,6 +18,7 @@ import numpy as np
 from numba import njit
 
 from .assembly import make_work, rhs
+from .breaks import break_times
 from .config import Aircraft, Scenario
 from .model import build_model, initial_state
 from .results import Records
@@ -34,36 +35,89 @@ def _record(m, w, t, y, i, rec_t, rec_y, rec_diag, rec_sec):
     rec_sec[i] = w.blade_loads.sec
 
 
-@njit(cache=True)
-def advance(m, w, y, h, n_steps, rec_every, step0, rec_t, rec_y, rec_diag, rec_sec, rec0):
-    """Advance y in place by n_steps RK4 steps from step step0 (time step0 h); record at the global steps that
-    are multiples of rec_every. Returns (steps done, records written, status).
-    """
+#: two instants closer than this (s) are one (a break computed as 6.0 against the grid time 6000 x 1 ms); and
+#: the offset (s) at which a stage on a break is evaluated, on its own side of it. Absolute, not relative to h:
+#: the offset costs h * NUDGE_S * df/dt once per break, far below the O(h^4) error for any usable step.
+SAME_TIME_S, NUDGE_S = 1e-13, 1e-12
+
+
+@njit(cache=True, _nrt=False)
+def next_segment(a, te, breaks, j):
+    """The RK4 segment from a toward the step's end te: (b, b is a break, j). A break strictly inside (a, te)
+    ends the segment there; breaks[j] is the first break later than a (j advanced past the breaks used)."""
+    nb = breaks.shape[0]
+    if j < nb and breaks[j] < te - SAME_TIME_S:
+        return breaks[j], True, j + 1
+    if j < nb and breaks[j] <= te + SAME_TIME_S:
+        return te, True, j + 1
+    return te, False, j
+
+
+@njit(cache=True, _nrt=False)
+def first_break_after(breaks, t):
+    """(index of the first break later than t, whether t is itself a break)."""
+    j = 0
+    while j < breaks.shape[0] and breaks[j] <= t + SAME_TIME_S:
+        j += 1
+    return j, j > 0 and breaks[j - 1] >= t - SAME_TIME_S
+
+
+@njit(cache=True, _nrt=False)
+def stage_times(a, b, a_break, b_break):
+    """The times of the first and last RK4 stages of the segment [a, b]: moved by NUDGE_S into the segment
+    where a or b is a break, so that each side of a jump is evaluated with its own law."""
+    return a + NUDGE_S if a_break else a, b - NUDGE_S if b_break else b
+
+
+@njit(cache=True, _nrt=False)
+def _rk4(m, w, y, a, b, a_break, b_break):
+    """One classical RK4 step of y in place over [a, b]; False if the new state is not finite."""
     ny = y.shape[0]
+    h = b - a
+    ta, tb = stage_times(a, b, a_break, b_break)
+    rhs(m, w, ta, y)
+    for i in range(ny):
+        w.k1[i] = w.ydot[i]
+        w.ytmp[i] = y[i] + 0.5 * h * w.ydot[i]
+    rhs(m, w, a + 0.5 * h, w.ytmp)
+    for i in range(ny):
+        w.k2[i] = w.ydot[i]
+        w.ytmp[i] = y[i] + 0.5 * h * w.ydot[i]
+    rhs(m, w, a + 0.5 * h, w.ytmp)
+    for i in range(ny):
+        w.k3[i] = w.ydot[i]
+        w.ytmp[i] = y[i] + h * w.ydot[i]
+    rhs(m, w, tb, w.ytmp)
+    ok = True
+    for i in range(ny):
+        y[i] += h / 6.0 * (w.k1[i] + 2.0 * w.k2[i] + 2.0 * w.k3[i] + w.ydot[i])
+        if not np.isfinite(y[i]):
+            ok = False
+    return ok
+
+
+@njit(cache=True)
+def advance(m, w, y, h, n_steps, rec_every, step0, breaks, rec_t, rec_y, rec_diag, rec_sec, rec0):
+    """Advance y in place by n_steps RK4 steps from step step0 (time step0 h); record at the global steps that
+    are multiples of rec_every. A step containing break times (sorted, s; breaks.py) is split at each, so no
+    stage straddles a jump. Returns (steps done, records written, status).
+    """
     nrec = rec0
+    j, a_break = first_break_after(breaks, step0 * h)
     for n in range(n_steps):
         t = (step0 + n) * h  # from the global step index: the same times whatever the chunking
+        te = (step0 + n + 1) * h
         if (step0 + n) % rec_every == 0 and nrec < rec_t.shape[0]:
             _record(m, w, t, y, nrec, rec_t, rec_y, rec_diag, rec_sec)
             nrec += 1
-        rhs(m, w, t, y)
-        for i in range(ny):
-            w.k1[i] = w.ydot[i]
-            w.ytmp[i] = y[i] + 0.5 * h * w.ydot[i]
-        rhs(m, w, t + 0.5 * h, w.ytmp)
-        for i in range(ny):
-            w.k2[i] = w.ydot[i]
-            w.ytmp[i] = y[i] + 0.5 * h * w.ydot[i]
-        rhs(m, w, t + 0.5 * h, w.ytmp)
-        for i in range(ny):
-            w.k3[i] = w.ydot[i]
-            w.ytmp[i] = y[i] + h * w.ydot[i]
-        rhs(m, w, t + h, w.ytmp)
+        a = t
         ok = True
-        for i in range(ny):
-            y[i] += h / 6.0 * (w.k1[i] + 2.0 * w.k2[i] + 2.0 * w.k3[i] + w.ydot[i])
-            if not np.isfinite(y[i]):
-                ok = False
+        while True:
+            b, b_break, j = next_segment(a, te, breaks, j)
+            ok = _rk4(m, w, y, a, b, a_break, b_break) and ok
+            a, a_break = b, b_break
+            if b == te:
+                break
         if not ok:
             return n + 1, nrec - rec0, STATUS_NONFINITE
     return n_steps, nrec - rec0, STATUS_OK
@@ -86,6 +140,7 @@ class Simulation:
         self.h = sol.step_s
         self.rec_every = int(round(sol.output_step_s / sol.step_s))
         self.n_steps = int(round(sol.end_time_s / sol.step_s))
+        self.breaks = break_times(self.model)
         n_rec = self.n_steps // self.rec_every + 1
         lay = self.layout
         self.rec_t = np.zeros(n_rec)
@@ -115,7 +170,7 @@ class Simulation:
         n_steps = min(n_steps, self.n_steps - self.step)
         t0 = _time.perf_counter()
         done, nrec, status = advance(self.model, self.work, self.y, self.h, n_steps, self.rec_every,
-                                     self.step, self.rec_t, self.rec_y, self.rec_diag, self.rec_sec,
+                                     self.step, self.breaks, self.rec_t, self.rec_y, self.rec_diag, self.rec_sec,
                                      self.n_rec)
         self.wall += _time.perf_counter() - t0
         self.step += done
@@ -133,8 +188,8 @@ class Simulation:
     def warm_up(self) -> None:
         """Compile (or load from the on-disk cache) the kernels without advancing the run: a zero-step
         ``advance`` and a ``_record`` into the next record slot, which the first chunk overwrites."""
-        advance(self.model, self.work, self.y, self.h, 0, self.rec_every, self.step, self.rec_t, self.rec_y,
-                self.rec_diag, self.rec_sec, self.n_rec)
+        advance(self.model, self.work, self.y, self.h, 0, self.rec_every, self.step, self.breaks, self.rec_t,
+                self.rec_y, self.rec_diag, self.rec_sec, self.n_rec)
         if self.n_rec < len(self.rec_t):
             _record(self.model, self.work, self.t, self.y.copy(), self.n_rec, self.rec_t, self.rec_y,
                     self.rec_diag, self.rec_sec)
@@ -156,7 +211,8 @@ class Simulation:
         prev = y.copy()
         for n in range(max_steps):
             prev[:] = y
-            _, _, status = advance(self.model, w, y, self.h, 1, 1, i * self.rec_every + n, e_t, e_y, e_d, e_s, 0)
+            _, _, status = advance(self.model, w, y, self.h, 1, 1, i * self.rec_every + n, self.breaks, e_t, e_y,
+                                   e_d, e_s, 0)
             if status != STATUS_OK:
                 return prev, float(self.rec_t[i]) + n * self.h, n
         return None

@@ -1,0 +1,107 @@
+"""Order of convergence of the paper's flight in the RK4 step, this checkout against a baseline, in one run.
+
+    .venv/bin/python benchmarks/bench_order.py [--baseline 0249002] [--write docs/performance.md]
+
+For each version the flight is flown to 12 s and to 30 s at steps h = 2, 1, 0.5, 0.25, 0.125 ms (run_records,
+no health checks); the outputs are the final altitude (ft), forward speed (kt), blade 0's pitch (collective,
+deg) and flap (deg). With d_k = x(h_k) - x(h_k / 2) the observed order over each halving is
+p = log2(|d_k| / |d_{k+1}|) (4 for a fourth-order scheme in its asymptotic range, 1 when a stage straddles a
+jump). The baseline (the version before the break times, commit 0249002) is extracted with ``git archive`` and
+run in a child process with its own sources; each version keys its own Numba cache (tiltwing._cache).
+"""
+
+import argparse
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+STEPS_MS = (2.0, 1.0, 0.5, 0.25, 0.125)
+OUTPUTS = ("altitude_ft", "speed_kt", "collective_deg", "flap_deg")
+MARK = "<!-- bench_order -->"
+
+
+def fly(t_end, step_ms):
+    """The four outputs at t_end (s) for one step (ms)."""
+    from tiltwing.config import DEG, FT, KT, load_aircraft, scenario_from_dict
+    from tiltwing.timeloop import run_records
+
+    sc = scenario_from_dict({"solver": {"end_time_s": t_end, "step_s": step_ms * 1e-3}})
+    rec = run_records(load_aircraft(), sc)
+    a, y = rec.layout.addr, rec.y[-1]
+    assert abs(rec.t[-1] - t_end) < 1e-9, rec.t[-1]
+    return dict(altitude_ft=y[a.q + a.z] / FT, speed_kt=y[a.qdot + a.x] / KT,
+                collective_deg=y[a.q + a.pitch[0]] / DEG, flap_deg=y[a.q + a.flap[0]] / DEG)
+
+
+def table(t_end, steps=STEPS_MS):
+    return {h: fly(t_end, h) for h in steps}
+
+
+def orders(rows):
+    """{output: [p over (h0, h1, h2), (h1, h2, h3), ...]} from {h: outputs}."""
+    hs = sorted(rows, reverse=True)
+    out = {}
+    for k in OUTPUTS:
+        d = [rows[hs[i]][k] - rows[hs[i + 1]][k] for i in range(len(hs) - 1)]
+        out[k] = [math.log2(abs(d[i]) / abs(d[i + 1])) if d[i + 1] != 0 and d[i] != 0 else float("nan")
+                  for i in range(len(d) - 1)]
+    return out
+
+
+def child_run(src, t_ends):
+    env = dict(os.environ, PYTHONPATH=src, OMP_NUM_THREADS="1")
+    code = (f"import sys, json; sys.path.insert(0, {str(ROOT / 'benchmarks')!r}); import bench_order as b; "
+            f"print(json.dumps({{str(t): b.table(t) for t in {list(t_ends)!r}}}))")
+    out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True)
+    res = json.loads(out.stdout.strip().splitlines()[-1])
+    return {float(t): {float(h): v for h, v in r.items()} for t, r in res.items()}
+
+
+def extract(commit, dest):
+    archive = subprocess.run(["git", "-C", str(ROOT), "archive", commit, "src"], capture_output=True, check=True)
+    subprocess.run(["tar", "-x", "-C", dest], input=archive.stdout, check=True)
+    return str(Path(dest) / "src")
+
+
+def markdown(results, baseline):
+    lines = ["| version | window | output | " + " | ".join(f"x({h:g} ms)" for h in STEPS_MS) +
+             " | p (2,1,0.5) | p (1,0.5,0.25) | p (0.5,0.25,0.125) |",
+             "|---|---|---|" + "---|" * (len(STEPS_MS) + 3)]
+    for version, res in results.items():
+        name = "with breaks" if version == "current" else f"baseline {baseline}"
+        for t_end, rows in res.items():
+            p = orders(rows)
+            for k in OUTPUTS:
+                xs = " | ".join(f"{rows[h][k]:.7f}" for h in STEPS_MS)
+                ps = " | ".join(f"{v:.2f}" for v in p[k])
+                lines.append(f"| {name} | {t_end:g} s | {k} | {xs} | {ps} |")
+    return "\n".join(lines)
+
+
+def write(path, text):
+    doc = Path(path).read_text()
+    i, j = doc.index(MARK), doc.rindex(MARK)
+    Path(path).write_text(doc[:i + len(MARK)] + "\n" + text + "\n" + doc[j:])
+
+
+if __name__ == "__main__":
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--baseline", default="0249002")
+    ap.add_argument("--windows", default="12,30")
+    ap.add_argument("--write", default=None, help="the markdown file whose bench_order block is replaced")
+    a = ap.parse_args()
+    t_ends = [float(x) for x in a.windows.split(",")]
+    results = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        if a.baseline:
+            results["baseline"] = child_run(extract(a.baseline, tmp), t_ends)
+        results["current"] = child_run(str(ROOT / "src"), t_ends)
+    text = markdown(results, a.baseline)
+    print(text)
+    if a.write:
+        write(a.write, text)
