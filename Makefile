@@ -10,6 +10,7 @@ $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install -q --upgrade pip
 	$(PY) -m pip install -q -e '.[test]'
+	$(PY) -m tiltwing compile  # the kernels into the cache: the first flight loads them (minutes, once)
 	touch $(STAMP)
 
 test: $(STAMP)

@@ -7,7 +7,8 @@ no health checks); the outputs are the final altitude (ft), forward speed (kt), 
 deg) and flap (deg). With d_k = x(h_k) - x(h_k / 2) the observed order over each halving is
 p = log2(|d_k| / |d_{k+1}|) (4 for a fourth-order scheme in its asymptotic range, 1 when a stage straddles a
 jump). The baseline (the version before the break times, commit 0249002) is extracted with ``git archive`` and
-run in a child process with its own sources; each version keys its own Numba cache (tiltwing._cache).
+run in a child process with its own sources (benchmarks/baseline_src.py); each version keys its own Numba
+cache (tiltwing._cache). ``--baseline ''`` runs this checkout alone.
 """
 
 import argparse
@@ -16,8 +17,9 @@ import math
 import os
 import subprocess
 import sys
-import tempfile
 from pathlib import Path
+
+from baseline_src import BASELINE, extract
 
 ROOT = Path(__file__).resolve().parents[1]
 STEPS_MS = (2.0, 1.0, 0.5, 0.25, 0.125)
@@ -62,12 +64,6 @@ def child_run(src, t_ends):
     return {float(t): {float(h): v for h, v in r.items()} for t, r in res.items()}
 
 
-def extract(commit, dest):
-    archive = subprocess.run(["git", "-C", str(ROOT), "archive", commit, "src"], capture_output=True, check=True)
-    subprocess.run(["tar", "-x", "-C", dest], input=archive.stdout, check=True)
-    return str(Path(dest) / "src")
-
-
 def markdown(results, baseline):
     lines = ["| version | window | output | " + " | ".join(f"x({h:g} ms)" for h in STEPS_MS) +
              " | p (2,1,0.5) | p (1,0.5,0.25) | p (0.5,0.25,0.125) |",
@@ -91,16 +87,15 @@ def write(path, text):
 
 if __name__ == "__main__":
     ap = argparse.ArgumentParser()
-    ap.add_argument("--baseline", default="0249002")
+    ap.add_argument("--baseline", default=BASELINE)
     ap.add_argument("--windows", default="12,30")
     ap.add_argument("--write", default=None, help="the markdown file whose bench_order block is replaced")
     a = ap.parse_args()
     t_ends = [float(x) for x in a.windows.split(",")]
     results = {}
-    with tempfile.TemporaryDirectory() as tmp:
-        if a.baseline:
-            results["baseline"] = child_run(extract(a.baseline, tmp), t_ends)
-        results["current"] = child_run(str(ROOT / "src"), t_ends)
+    if a.baseline:
+        results["baseline"] = child_run(extract(a.baseline), t_ends)
+    results["current"] = child_run(str(ROOT / "src"), t_ends)
     text = markdown(results, a.baseline)
     print(text)
     if a.write:

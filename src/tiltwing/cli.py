@@ -570,6 +570,19 @@ def _epilog() -> str:
     return f"{EXAMPLES}\nexit codes (docs/reliability.md):\n{codes}\n"
 
 
+def cmd_compile(args) -> int:
+    """Compile the flight's kernels into the on-disk cache (the install step of ``make``): a 0.05 s flight of
+    the packaged scenario through simulate(), so every kernel a flight loads is compiled once, here."""
+    from . import _cache
+    from .api import simulate
+
+    t0 = time.perf_counter()
+    simulate(None, {"solver": {"end_time_s": 0.05}}, check=False)
+    where = _cache.CACHE_DIR or "memory only (no writable cache folder: every start compiles again)"
+    print(f"tiltwing: the flight's kernels compiled in {time.perf_counter() - t0:.0f} s; cache: {where}")
+    return EXIT_OK
+
+
 def parser() -> argparse.ArgumentParser:
     from . import __version__
 
@@ -612,6 +625,9 @@ def parser() -> argparse.ArgumentParser:
     w.add_argument("--no-plots", action="store_true", help="do not draw the summary figures")
     w.add_argument("--quiet", action="store_true", help="no progress bar")
     w.set_defaults(fn=cmd_sweep)
+    k = sub.add_parser("compile", help="compile the flight's kernels into the on-disk cache (make does it at "
+                       "install, so that the first flight only loads them)")
+    k.set_defaults(fn=cmd_compile)
     from .cli_analysis import add_parsers  # trim, corridor, modes (issue 11); each sets its own fn
 
     add_parsers(sub)

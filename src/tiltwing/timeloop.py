@@ -36,9 +36,11 @@ def _record(m, w, t, y, i, rec_t, rec_y, rec_diag, rec_sec):
 
 
 #: two instants closer than this (s) are one (a break computed as 6.0 against the grid time 6000 x 1 ms); and
-#: the offset (s) at which a stage on a break is evaluated, on its own side of it. Absolute, not relative to h:
-#: the offset costs h * NUDGE_S * df/dt once per break, far below the O(h^4) error for any usable step.
-SAME_TIME_S, NUDGE_S = 1e-13, 1e-12
+#: the offset (s) at which a stage on a break is evaluated, on its own side of it. The offset must exceed the
+#: round-off of a driven coordinate over the rate at which it crosses a switch on the state (the speed law's
+#: tilt delta_a: 1e-13 rad against 0.1 rad/s, i.e. 1e-12 s); it costs h * NUDGE_S * df/dt once per break,
+#: below 1e-10 of the state for any usable step.
+SAME_TIME_S, NUDGE_S = 1e-13, 1e-10
 
 
 @njit(cache=True, _nrt=False)
