@@ -79,6 +79,18 @@ def markdown(results, baseline):
     return "\n".join(lines)
 
 
+def step_study(res, reference=0.25, window=30.0):
+    """|x(h) - x(reference)| at the end of the window for each step: the convergence study of the default step
+    (the issue's tolerances: 0.1 ft, 0.01 kt, 0.05 deg)."""
+    rows = res[window]
+    lines = ["| step (ms) | altitude (ft) | speed (kt) | collective (deg) | flap (deg) |", "|---|---|---|---|---|"]
+    for h in STEPS_MS:
+        if h != reference:
+            d = [abs(rows[h][k] - rows[reference][k]) for k in OUTPUTS]
+            lines.append(f"| {h:g} | " + " | ".join(f"{v:.1e}" for v in d) + " |")
+    return "\n".join(lines)
+
+
 def write(path, text):
     doc = Path(path).read_text()
     i, j = doc.index(MARK), doc.rindex(MARK)
@@ -90,13 +102,24 @@ if __name__ == "__main__":
     ap.add_argument("--baseline", default=BASELINE)
     ap.add_argument("--windows", default="12,30")
     ap.add_argument("--write", default=None, help="the markdown file whose bench_order block is replaced")
+    ap.add_argument("--json", default=None, help="also save the raw outputs there")
+    ap.add_argument("--from-json", default=None, help="render saved outputs instead of flying")
     a = ap.parse_args()
     t_ends = [float(x) for x in a.windows.split(",")]
-    results = {}
-    if a.baseline:
-        results["baseline"] = child_run(extract(a.baseline), t_ends)
-    results["current"] = child_run(str(ROOT / "src"), t_ends)
-    text = markdown(results, a.baseline)
+    if a.from_json:
+        raw = json.loads(Path(a.from_json).read_text())
+        results = {v: {float(t): {float(h): x for h, x in r.items()} for t, r in res.items()}
+                   for v, res in raw.items()}
+    else:
+        results = {}
+        if a.baseline:
+            results["baseline"] = child_run(extract(a.baseline), t_ends)
+        results["current"] = child_run(str(ROOT / "src"), t_ends)
+    if a.json:
+        Path(a.json).write_text(json.dumps({v: {str(t): {str(h): x for h, x in r.items()} for t, r in res.items()}
+                                            for v, res in results.items()}))
+    text = (markdown(results, a.baseline) + "\n\nDeviation from the 0.25 ms run at 30 s (this checkout):\n\n"
+            + step_study(results["current"]))
     print(text)
     if a.write:
         write(a.write, text)

@@ -35,12 +35,14 @@ def _record(m, w, t, y, i, rec_t, rec_y, rec_diag, rec_sec):
     rec_sec[i] = w.blade_loads.sec
 
 
-#: two instants closer than this (s) are one (a break computed as 6.0 against the grid time 6000 x 1 ms); and
-#: the offset (s) at which a stage on a break is evaluated, on its own side of it. The offset must exceed the
-#: round-off of a driven coordinate over the rate at which it crosses a switch on the state (the speed law's
-#: tilt delta_a: 1e-13 rad against 0.1 rad/s, i.e. 1e-12 s); it costs h * NUDGE_S * df/dt once per break,
-#: below 1e-10 of the state for any usable step.
-SAME_TIME_S, NUDGE_S = 1e-13, 1e-10
+#: two instants closer than this (s) are one (a break computed as 6.0 against the grid time 6000 x 1 ms)
+SAME_TIME_S = 1e-13
+#: a stage on a break is evaluated at nudge = max(NUDGE_MIN_S, NUDGE_H3 h^3) inside its own side of it. A law
+#: switched on a state (the speed law at the driven tilt delta_a) must see the stage's state on that side:
+#: the RK4 stage states are O(h^3) approximations (about h^3 |d3 tilt/dt3| / 4 = 1.5e-11 rad at 1 ms, against
+#: nudge x 0.1 rad/s = 1e-9 rad), and the state itself carries 1e-13 rad of round-off (the floor). The nudge
+#: costs h x nudge x |df/dt| once per break: O(h^4), so it keeps the order.
+NUDGE_MIN_S, NUDGE_H3 = 1e-10, 10.0
 
 
 @njit(cache=True, _nrt=False)
@@ -65,18 +67,24 @@ def first_break_after(breaks, t):
 
 
 @njit(cache=True, _nrt=False)
-def stage_times(a, b, a_break, b_break):
-    """The times of the first and last RK4 stages of the segment [a, b]: moved by NUDGE_S into the segment
-    where a or b is a break, so that each side of a jump is evaluated with its own law."""
-    return a + NUDGE_S if a_break else a, b - NUDGE_S if b_break else b
+def break_nudge(h):
+    """The offset (s) of a stage on a break into its side, for the step h (s)."""
+    return max(NUDGE_MIN_S, NUDGE_H3 * h * h * h)
 
 
 @njit(cache=True, _nrt=False)
-def _rk4(m, w, y, a, b, a_break, b_break):
+def stage_times(a, b, a_break, b_break, nudge):
+    """The times of the first and last RK4 stages of the segment [a, b]: moved by nudge into the segment
+    where a or b is a break, so that each side of a jump is evaluated with its own law."""
+    return a + nudge if a_break else a, b - nudge if b_break else b
+
+
+@njit(cache=True, _nrt=False)
+def _rk4(m, w, y, a, b, a_break, b_break, nudge):
     """One classical RK4 step of y in place over [a, b]; False if the new state is not finite."""
     ny = y.shape[0]
     h = b - a
-    ta, tb = stage_times(a, b, a_break, b_break)
+    ta, tb = stage_times(a, b, a_break, b_break, nudge)
     rhs(m, w, ta, y)
     for i in range(ny):
         w.k1[i] = w.ydot[i]
@@ -105,6 +113,7 @@ def advance(m, w, y, h, n_steps, rec_every, step0, breaks, rec_t, rec_y, rec_dia
     stage straddles a jump. Returns (steps done, records written, status).
     """
     nrec = rec0
+    nudge = break_nudge(h)
     j, a_break = first_break_after(breaks, step0 * h)
     for n in range(n_steps):
         t = (step0 + n) * h  # from the global step index: the same times whatever the chunking
@@ -116,7 +125,7 @@ def advance(m, w, y, h, n_steps, rec_every, step0, breaks, rec_t, rec_y, rec_dia
         ok = True
         while True:
             b, b_break, j = next_segment(a, te, breaks, j)
-            ok = _rk4(m, w, y, a, b, a_break, b_break) and ok
+            ok = _rk4(m, w, y, a, b, a_break, b_break, nudge) and ok
             a, a_break = b, b_break
             if b == te:
                 break

@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 from tiltwing.breaks import break_times
-from tiltwing.timeloop import first_break_after, next_segment, stage_times
+from tiltwing.timeloop import break_nudge, first_break_after, next_segment, stage_times
 
 T_OFF, T_ON, T_END = 0.3701, 0.5, 1.0  # a jump off the grid of every step below, and one on it
 
@@ -36,7 +36,7 @@ def integrate(h, breaks):
         a, te = k * h, (k + 1) * h
         while True:
             b, b_break, j = next_segment(a, te, breaks, j)
-            ta, tb = stage_times(a, b, a_break, b_break)
+            ta, tb = stage_times(a, b, a_break, b_break, break_nudge(h))
             hh = b - a
             k1 = f(ta, y)
             k2 = f(a + 0.5 * hh, y + 0.5 * hh * k1)
