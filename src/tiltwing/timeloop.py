@@ -37,11 +37,11 @@ def _record(m, w, t, y, i, rec_t, rec_y, rec_diag, rec_sec):
 
 #: two instants closer than this (s) are one (a break computed as 6.0 against the grid time 6000 x 1 ms)
 SAME_TIME_S = 1e-13
-#: a stage on a break is evaluated at nudge = max(NUDGE_MIN_S, NUDGE_H3 h^3) inside its own side of it. A law
-#: switched on a state (the speed law at the driven tilt delta_a) must see the stage's state on that side:
-#: the RK4 stage states are O(h^3) approximations (about h^3 |d3 tilt/dt3| / 4 = 1.5e-11 rad at 1 ms, against
-#: nudge x 0.1 rad/s = 1e-9 rad), and the state itself carries 1e-13 rad of round-off (the floor). The nudge
-#: costs h x nudge x |df/dt| once per break: O(h^4), so it keeps the order.
+#: a stage on a break is evaluated nudge = max(NUDGE_MIN_S, NUDGE_H3 h^3) inside its own side of it, in time
+#: and in state (_rk4). A law switched on a state (the speed law at the driven tilt's delta_a) must see the
+#: stage's state on that side: nudge x 0.1 rad/s = 1e-9 rad at 1 ms, against the O(h^3) error of an RK4 stage
+#: state (h^3 |d3 tilt/dt3| / 12, about 1e-12 rad at the knee) and 1e-13 rad of round-off (the floor). The
+#: nudge costs h x nudge x |df/dt| once per break: O(h^4), so it keeps the order.
 NUDGE_MIN_S, NUDGE_H3 = 1e-10, 10.0
 
 
@@ -81,11 +81,21 @@ def stage_times(a, b, a_break, b_break, nudge):
 
 @njit(cache=True, _nrt=False)
 def _rk4(m, w, y, a, b, a_break, b_break, nudge):
-    """One classical RK4 step of y in place over [a, b]; False if the new state is not finite."""
+    """One classical RK4 step of y in place over [a, b]; False if the new state is not finite.
+
+    A stage on a break is moved by ``nudge`` into the segment in its state as well as its time, so that a law
+    switched on a state (the tilt's delta_a) sees the side it is on: the first stage at (a + nudge,
+    y + nudge f(a + nudge, y)) (one more evaluation, once per break), the last at (b - nudge,
+    y + (h - nudge) k3). Each costs O(h nudge) = O(h^4) once per break.
+    """
     ny = y.shape[0]
     h = b - a
     ta, tb = stage_times(a, b, a_break, b_break, nudge)
     rhs(m, w, ta, y)
+    if a_break:
+        for i in range(ny):
+            w.ytmp[i] = y[i] + nudge * w.ydot[i]
+        rhs(m, w, ta, w.ytmp)
     for i in range(ny):
         w.k1[i] = w.ydot[i]
         w.ytmp[i] = y[i] + 0.5 * h * w.ydot[i]
@@ -94,9 +104,10 @@ def _rk4(m, w, y, a, b, a_break, b_break, nudge):
         w.k2[i] = w.ydot[i]
         w.ytmp[i] = y[i] + 0.5 * h * w.ydot[i]
     rhs(m, w, a + 0.5 * h, w.ytmp)
+    h4 = tb - a
     for i in range(ny):
         w.k3[i] = w.ydot[i]
-        w.ytmp[i] = y[i] + h * w.ydot[i]
+        w.ytmp[i] = y[i] + h4 * w.ydot[i]
     rhs(m, w, tb, w.ytmp)
     ok = True
     for i in range(ny):
