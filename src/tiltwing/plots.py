@@ -10,7 +10,6 @@ config.thrust_limit_N), the flight path's vertical exaggeration stated on the fi
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 
 import numpy as np
@@ -262,54 +261,17 @@ def remove_figures(out_dir: Path) -> list[Path]:
     return gone
 
 
-#: drawn in a forked process while this one draws the others: the dashboard costs about as much as the four
-#: other figures together (pyinstrument profile of ``tiltwing fly``, docs/performance.md), and a run's
-#: second core is idle
-IN_CHILD = ("dashboard.png",)
-
-
-def _draw(ds, out_dir: Path, jobs, plt) -> None:
-    for name, draw, dpi in jobs:
-        fig = draw(ds)
-        marks.mark_partial(fig, ds)
-        fig.savefig(out_dir / name, dpi=dpi)
-        plt.close(fig)
-
-
-def _draw_in_child(ds, out_dir: Path, jobs, plt) -> int | None:
-    """Fork a process that draws ``jobs`` and exits (0 when all were saved); its pid, or None without fork."""
-    if not jobs or not hasattr(os, "fork"):
-        return None
-    import signal
-
-    try:
-        pid = os.fork()
-    except OSError:
-        return None
-    if pid != 0:
-        return pid
-    code = 1
-    try:  # the child: the default signal handling (the parent's guard defers and reports), no exit handlers
-        for sig in (signal.SIGINT, signal.SIGTERM):
-            signal.signal(sig, signal.SIG_DFL)
-        _draw(ds, out_dir, jobs, plt)
-        code = 0
-    finally:
-        os._exit(code)
-
-
 def write_figures(ds, out_dir: Path) -> list[Path]:
-    """Draw every figure of FIGURES from ``ds`` into ``out_dir`` (old ones removed first); returns the paths.
-    The IN_CHILD figures are drawn by a forked process at the same time (drawn here if it fails)."""
+    """Draw every figure of FIGURES from ``ds`` into ``out_dir`` (old ones removed first); returns the paths."""
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     remove_figures(out_dir)
     plt = _plt()
-    child = [job for job in FIGURES if job[0] in IN_CHILD]
-    pid = _draw_in_child(ds, out_dir, child, plt)
-    _draw(ds, out_dir, [job for job in FIGURES if pid is None or job not in child], plt)
-    if pid is not None:
-        _, status = os.waitpid(pid, 0)
-        if status != 0 or not all((out_dir / name).is_file() for name, _, _ in child):
-            _draw(ds, out_dir, child, plt)
-    return [out_dir / name for name, _, _ in FIGURES]
+    made = []
+    for name, draw, dpi in FIGURES:
+        fig = draw(ds)
+        marks.mark_partial(fig, ds)
+        fig.savefig(out_dir / name, dpi=dpi)
+        plt.close(fig)
+        made.append(out_dir / name)
+    return made
