@@ -79,7 +79,7 @@ def stage_times(a, b, a_break, b_break, nudge):
     return a + nudge if a_break else a, b - nudge if b_break else b
 
 
-@njit(cache=True, _nrt=False)
+@njit(cache=True, _nrt=False, inline="always")  # one call level less in the hot loop
 def _rk4(m, w, y, a, b, a_break, b_break, nudge):
     """One classical RK4 step of y in place over [a, b]; False if the new state is not finite.
 
