@@ -111,7 +111,7 @@ def test_breaks_are_the_kinks_of_the_paper_schedule(paper_model):
     h = 1e-3
     t = np.arange(0.0, 30.0 + h / 2, h)
     r = np.array([references(sch, ti) for ti in t])
-    br = break_times(paper_model)
+    br = break_times(paper_model, t_end=30.0)  # the last phase ends with the flight
     found = set()
     k = 6
     for col in (2, 5, 8):  # tilt, rotor and altitude accelerations: a derivative of each jumps at its breaks
