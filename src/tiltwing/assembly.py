@@ -23,7 +23,7 @@ from .multibody import kernels as mb
 from .plant import plant_accelerations, plant_loads
 
 Model = namedtuple("Model", ["addr", "tree", "air", "rotor", "wing", "fuselage", "structure", "gear",
-                             "schedule", "control"])
+                             "schedule", "control", "tail", "pitch"])
 
 Work = namedtuple("Work", [
     "tree_data", "f_app", "n_app", "q_joint",  # multibody data and the applied loads (world; joint forces)
@@ -43,7 +43,7 @@ def make_work(m: Model, n_diag: int) -> Work:
         blades=BladeKinematics(R=z((nb, 3, 3)), v=z((nb, 3)), w=z((nb, 3))),
         blade_loads=BladeLoads(F=z((nb, 3)), M=z((nb, 3)), sec=z((nb, npts, 8))),
         air=BladeAir(v=z((nb, 3)), dv=z((nb, 3))), disk=z((nr, 3, 3)), slip=z((nr, 2)),
-        tmp=z((9, 3)),
+        tmp=z((10, 3)),
         gamma=z(nq), qddot=z(nq), lam=z(nq),
         u=z(len(INPUTS)), u_external=z(len(INPUTS)), ydot=z(ny), diag=z(n_diag),
         k1=z(ny), k2=z(ny), k3=z(ny), k4=z(ny), ytmp=z(ny),

@@ -8,6 +8,8 @@ fuselage forces) and writes u (layout.INPUTS) and its own outputs (thrust comman
     controller_output(m, w, t, y, r)    u = (collective, tilt, rotor) accelerations (rad/s^2) and the
                                         scenario's cyclic (rad) into w.u
     controller_rates(m, w, y)           d/dt of the controller's states into w.ydot
+    pitch_inputs(m, w, y)               with fuselage pitch: the pitch attitude controller (control/pitch.py)
+                                        -> u elevator (rad), tail_thrust (N)
 
 Collective modes (Control.mode):
     MODE_FLIGHT      the paper's: ground collective until the climb, then the collective law (control/
@@ -35,6 +37,7 @@ from numba import njit
 from .control.collective import collective_accel, thrust_coefficient
 from .control.command_filter import speed_command_rate
 from .control.guidance import thrust_command
+from .control.pitch import pitch_moment_demand, pitch_split
 from .control.schedules import altitude_command_double_s, ramp_two_rate, spin_up_azimuth
 from .layout import IN, OUT
 from .plant import mean_pitch
@@ -166,6 +169,7 @@ def controller_output(m, w, t, y, r):
         w.u[IN.rotor] = r.rotor_acc
         w.u[IN.cyclic_c] = m.control.cyclic_c
         w.u[IN.cyclic_s] = m.control.cyclic_s
+        pitch_inputs(m, w, y)
     g[OUT.coll_limit] = flag
     g[OUT.theta0_ddot] = w.u[IN.collective]
     g[OUT.delta_sched] = r.tilt
@@ -189,3 +193,20 @@ def controller_rates(m, w, y):
         dUd = c.slave_rate * (acc - U_c_dot)
     w.ydot[a.control] = dU
     w.ydot[a.control + 1] = dUd
+    if a.pitch_control >= 0:  # the attitude error's integral (control/pitch.py)
+        w.ydot[a.pitch_control] = y[a.q + a.attitude] - m.pitch.attitude_cmd
+
+
+@njit(cache=True, _nrt=False)
+def pitch_inputs(m, w, y):
+    """The pitch attitude controller (control/pitch.py) into u: tail rotor thrust and elevator commands, from
+    the attitude, its rate, the error's integral and the tail's dynamic pressure (zero without fuselage pitch)."""
+    a, g = m.addr, w.diag
+    if a.attitude < 0:
+        w.u[IN.tail_thrust] = 0.0
+        w.u[IN.elevator] = 0.0
+        return
+    M_c = pitch_moment_demand(m.pitch, y[a.q + a.attitude], y[a.qdot + a.attitude], y[a.pitch_control])
+    w.u[IN.tail_thrust], w.u[IN.elevator] = pitch_split(m.pitch, M_c, g[OUT.tail_q])
+    g[OUT.pitch_moment_cmd] = M_c
+    g[OUT.tail_thrust_cmd] = w.u[IN.tail_thrust]

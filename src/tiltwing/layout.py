@@ -7,7 +7,8 @@ namedtuple of ints and int arrays, the compiled face of the layout), Python read
 
 State vector (blocks in this order, offsets from the declared sizes):
 
-    y = [ q (n_q) | qdot (n_q) | aero (n_b n_p 8) | inflow (n_r x (1 or 3)) | control (2) ]
+    y = [ q (n_q) | qdot (n_q) | aero (n_b n_p 8) | inflow (n_r x (1 or 3)) | tail (0 or 2) | control (2)
+          | pitch_control (0 or 1) ]
 
     q, qdot   joint coordinates and rates, in the tree's body order (names: x, z, delta, psi, beta_k,
               theta_k, zeta_k; with several rotors psi_r, beta_r_k, ..., multibody/tiltwing_tree.rotor_name);
@@ -18,7 +19,9 @@ State vector (blocks in this order, offsets from the declared sizes):
               are rotor_blade[r] .. rotor_blade[r + 1] - 1)
     inflow    per rotor r at inflow + r n_inflow: uniform induced velocity v0 (m/s; inflow/pitt_peters.py), or
               the three Pitt-Peters states v0, v1c, v1s (m/s, shaft axes; inflow/three_state.py)
+    tail      with fuselage pitch: the tail rotor's thrust T_t (N) and the elevator delta_e (rad; aero/tail.py)
     control   speed command U_c (m/s) and its rate U_c_dot (m/s^2) (control/command_filter.py)
+    pitch_control  with fuselage pitch: the attitude error's integral (rad s; control/pitch.py)
 
 Plant inputs u (INPUTS): the accelerations of the driving constraints, rad/s^2 --
 ``collective`` drives every blade's pitch theta_k, ``tilt`` the wing tilt delta, ``rotor`` every rotor's azimuth
@@ -26,7 +29,8 @@ psi_r (the rotors are cross-shafted: one speed) -- the swashplate cyclic angles 
 theta_k = theta0 + theta1c cos psi_k + theta1s sin psi_k, tracked by the pitch drive on top of the collective
 acceleration; plant.cyclic_pitch_drive), and ``collective_diff`` (rad/s^2), the differential collective
 acceleration, added to rotor r's blades times its gain (plant.Rotor.differential; 0 for the paper's rotor).
-A coordinate is free, clamped (a rig holds it: zero acceleration) or driven by one input (``Addresses.drive``).
+With fuselage pitch, ``elevator`` (rad) and ``tail_thrust`` (N) are the commands of the elevator servo and of the
+tail rotor (first-order lags, aero/tail.py), acting on the free coordinate ``attitude`` through the tail's loads. A coordinate is free, clamped (a rig holds it: zero acceleration) or driven by one input (``Addresses.drive``).
 
 Outputs (OUTPUTS): the diagnostics of one evaluation, in ``Work.diag``; then the pitch-link moment of each
 blade; then ROTOR_OUTPUTS for each rotor (rotor r's output j at rotor_out + N_ROTOR_OUT r + j). With several
@@ -53,15 +57,18 @@ BLOCK_DOC = {
              "C_N^v (dimensionless), tau_v (semichords; 0 unless dynamic stall is on)", "see aerodynamics.md"),
     "inflow": ("per rotor, rotor by rotor: uniform induced velocity v0, positive along -n (the hover downwash); "
                "with the three-state model then v1c, v1s (shaft axes: v = v0 + (r/R)(v1c cos psi + v1s sin psi))", "m/s"),
+    "tail": ("tail rotor thrust T_t along the fuselage's Z, then the elevator deflection delta_e (aero/tail.py; "
+             "fuselage pitch only)", "N, rad"),
     "control": ("speed command U_c, then its rate U_c_dot", "m/s, m/s^2"),
+    "pitch_control": ("integral of the attitude error (control/pitch.py; fuselage pitch only)", "rad s"),
 }
 
-INPUTS = ("collective", "tilt", "rotor", "cyclic_c", "cyclic_s", "collective_diff")
+INPUTS = ("collective", "tilt", "rotor", "cyclic_c", "cyclic_s", "collective_diff", "elevator", "tail_thrust")
 Inputs = namedtuple("Inputs", INPUTS)
 IN = Inputs(*range(len(INPUTS)))
 """Input addresses: IN.collective, IN.tilt, IN.rotor (rad/s^2), IN.cyclic_c, IN.cyclic_s (rad),
-IN.collective_diff (rad/s^2)."""
-INPUT_UNITS = ("rad/s^2", "rad/s^2", "rad/s^2", "rad", "rad", "rad/s^2")
+IN.collective_diff (rad/s^2), IN.elevator (rad), IN.tail_thrust (N, the tail rotor's thrust command)."""
+INPUT_UNITS = ("rad/s^2", "rad/s^2", "rad/s^2", "rad", "rad", "rad/s^2", "rad", "N")
 
 DRIVE_FREE, DRIVE_CLAMPED = -1, -2
 """``Addresses.drive`` of a free coordinate and of one a rig clamps; >= 0 is the input that drives it."""
@@ -74,6 +81,9 @@ OUTPUTS = (
     "wing_lift", "wing_drag", "wing_alpha", "wing_V", "wing_Fx", "wing_Fz", "fus_Fx", "fus_Fz",
     "wing_alpha_slip", "wing_V_slip", "wing_immersed", "slip_velocity",
     "gear_Fx", "gear_Fz",
+    # tail and pitch (zero unless the fuselage pitches)
+    "tail_Fx", "tail_Fz", "tail_alpha", "tail_q", "downwash", "tail_rotor_thrust", "gear_My", "elevator",
+    "tail_thrust_cmd", "pitch_moment_cmd", "wing_My",
     # drives (Lagrange multipliers)
     "tilt_torque", "shaft_torque", "rotor_power",
     # flight control
@@ -101,6 +111,8 @@ N_ROTOR_OUT = len(ROTOR_OUTPUTS)
 AERO_STATES_PER_POINT = N_SECTION_STATES
 INFLOW_STATES = (1, 3)  # the uniform model, the three-state model
 CONTROL_STATES = 2
+TAIL_STATES = 2  # the tail rotor's thrust and the elevator (with fuselage pitch)
+PITCH_CONTROL_STATES = 1  # the attitude error's integral (with fuselage pitch)
 
 Addresses = namedtuple(
     "Addresses",
@@ -111,7 +123,9 @@ Addresses = namedtuple(
      "q", "qdot", "aero", "inflow", "control", "n_y",  # state block offsets and size
      "n_inflow",  # inflow states per rotor: 1 (uniform) or 3 (three-state Pitt-Peters)
      "hubs", "azimuths", "rotor_blade",  # (n_r,) hub bodies and azimuths; (n_r + 1,) first blade of each rotor
-     "rotor_out"],  # offset of the per-rotor outputs in Work.diag
+     "rotor_out",  # offset of the per-rotor outputs in Work.diag
+     "attitude", "tail", "pitch_control"],  # fuselage pitch: its coordinate and the two state blocks' offsets
+    #                                         (-1 without pitch)
 )
 
 
@@ -128,12 +142,13 @@ class Layout:
     static_z: float = 0.0  #: z of the fuselage at rest on the gear (m): the origin of the altitude output
     n_inflow: int = 1  #: inflow states per rotor (1 or 3)
     rotor_blades: tuple = ()  #: blades of each rotor (they sum to n_blades); () = one rotor
+    pitch: bool = False  #: the fuselage pitches (coordinate attitude; the tail and pitch_control blocks)
     blocks: dict = field(default_factory=dict, compare=False)
     addr: Addresses = field(default=None, compare=False)
 
     @classmethod
     def build(cls, bodies, coordinates, n_blades: int, n_points: int, clamped=(), section_radii=None,
-              static_z: float = 0.0, n_inflow: int = 1, rotor_blades=()) -> "Layout":
+              static_z: float = 0.0, n_inflow: int = 1, rotor_blades=(), pitch: bool = False) -> "Layout":
         """n_blades: every rotor's blades together; rotor_blades: the blades of each rotor (() = one rotor)."""
         if n_inflow not in INFLOW_STATES:
             raise ValueError(f"n_inflow = {n_inflow}: the inflow models have {INFLOW_STATES} states")
@@ -143,14 +158,15 @@ class Layout:
         bodies, coordinates = tuple(bodies), tuple(coordinates)
         nq = len(coordinates)
         sizes = dict(q=nq, qdot=nq, aero=AERO_STATES_PER_POINT * n_blades * n_points,
-                     inflow=n_inflow * len(rotor_blades), control=CONTROL_STATES)
+                     inflow=n_inflow * len(rotor_blades), tail=TAIL_STATES if pitch else 0,
+                     control=CONTROL_STATES, pitch_control=PITCH_CONTROL_STATES if pitch else 0)
         blocks, start = {}, 0
         for name, n in sizes.items():
             blocks[name] = slice(start, start + n)
             start += n
         radii = np.zeros(n_points) if section_radii is None else np.asarray(section_radii, float)
         lay = cls(bodies, coordinates, n_blades, n_points, tuple(clamped), radii, float(static_z), int(n_inflow),
-                  rotor_blades, blocks)
+                  rotor_blades, bool(pitch), blocks)
         object.__setattr__(lay, "addr", lay._addresses(start))
         return lay
 
@@ -223,7 +239,10 @@ class Layout:
             q=b["q"].start, qdot=b["qdot"].start, aero=b["aero"].start, inflow=b["inflow"].start,
             control=b["control"].start, n_y=n_y, n_inflow=self.n_inflow, hubs=hubs, azimuths=azimuths,
             rotor_blade=np.concatenate([[0], np.cumsum(self.rotor_blades)]).astype(np.int64),
-            rotor_out=N_OUT + self.n_blades)
+            rotor_out=N_OUT + self.n_blades,
+            attitude=self.coordinate("attitude") if self.pitch else -1,
+            tail=b["tail"].start if self.pitch else -1,
+            pitch_control=b["pitch_control"].start if self.pitch else -1)
 
     def state_names(self) -> list[str]:
         """A readable name for every component of y."""
@@ -236,7 +255,11 @@ class Layout:
             names += [f"induced velocity v0{of}"]
             if self.n_inflow == 3:
                 names += [f"induced velocity cosine harmonic v1c{of}", f"induced velocity sine harmonic v1s{of}"]
+        if self.pitch:
+            names += ["tail rotor thrust T_t", "elevator deflection delta_e"]
         names += ["speed command U_c", "speed command rate U_c_dot"]
+        if self.pitch:
+            names += ["attitude error integral"]
         return names
 
     def output_names(self) -> list[str]:
@@ -256,6 +279,8 @@ def layout_markdown(layout: Layout, coordinate_doc: dict) -> str:
     lines = [f"n_y = {layout.n_y} for {layout.n_blades} blades{rotors} and {layout.n_points} Gauss points.", "",
              "| block | index | size | content | unit |", "|---|---|---|---|---|"]
     for name, sl in layout.blocks.items():
+        if sl.stop == sl.start:  # an empty block (tail, pitch_control without fuselage pitch)
+            continue
         content, unit = BLOCK_DOC[name]
         lines.append(f"| `{name}` | `{sl.start}:{sl.stop}` | {sl.stop - sl.start} | {content} | {unit} |")
     lines += ["", "| q index | name | meaning | unit |", "|---|---|---|---|"]
@@ -269,6 +294,8 @@ def layout_markdown(layout: Layout, coordinate_doc: dict) -> str:
         driven = [c for c, d in zip(layout.coordinates, layout.addr.drive) if d == i]
         if name.startswith("cyclic") or name == "collective_diff":
             driven = [c for c in layout.coordinates if c.startswith("theta")]
+        if name in ("elevator", "tail_thrust"):
+            driven = ["attitude"] if layout.pitch else []
         lines.append(f"| `{name}` | {', '.join(f'`{c}`' for c in driven)} | {INPUT_UNITS[i]} |")
     return "\n".join(lines) + "\n"
 

@@ -13,10 +13,12 @@ import numpy as np
 from .aero.airfoil import airfoil_model, lift_slope, load_airfoil
 from .aero.blade_element import RotorSections, gauss_points
 from .aero.section import SectionOptions
+from .aero.tail import Tail
 from .assembly import Model
 from .config import DEG, Aircraft, Scenario, check_compatible, effective_wind_m_s, thrust_limit_N
 from .control.collective import CollectiveLaw
 from .control.guidance import ThrustLaw, altitude_gains
+from .control.pitch import PitchLaw
 from .flight_control import MODE_EXTERNAL, MODE_FIXED, MODE_FLIGHT, MODE_SCHEDULED, Control, Schedule
 from .inflow.pitt_peters import apparent_mass
 from .layout import Layout
@@ -51,13 +53,15 @@ def build_model(ac: Aircraft, sc: Scenario, order: str = "by_blade", collective:
     check_compatible(ac, sc)
     tree = tiltwing_tree(mass_geometry(ac), order)
     layout = _layout(tree, ac, sc)
+    compiled = tree.compile()
     mode = collective or sc.rig.collective
     cyclic_on = mode == "external" or sc.rig.theta1c_deg != 0.0 or sc.rig.theta1s_deg != 0.0
     rotor = rotor_group(ac, CYCLIC_OMEGA if cyclic_on else 0.0)
-    m = Model(addr=layout.addr, tree=tree.compile(), air=air_group(ac, sc), rotor=rotor, wing=wing_group(ac),
+    m = Model(addr=layout.addr, tree=compiled, air=air_group(ac, sc), rotor=rotor, wing=wing_group(ac),
               fuselage=Fuselage(f_x=ac.fuselage.flat_plate_area_x_m2, f_z=ac.fuselage.flat_plate_area_z_m2),
               structure=structure_group(ac), gear=gear_group(ac), schedule=schedule_group(sc),
-              control=control_group(ac, sc, rotor, collective))
+              control=control_group(ac, sc, rotor, collective), tail=tail_group(ac),
+              pitch=pitch_group(ac, compiled, layout))
     return m, layout
 
 
@@ -72,7 +76,8 @@ def _layout(tree, ac: Aircraft, sc: Scenario) -> Layout:
     counts = ac.rotor_blade_counts
     return Layout.build(tree.body_names, tree.coordinate_names, sum(counts), ac.rotor.gauss_points,
                         clamped=clamped, section_radii=radii, static_z=static_deflection_m(ac, sc),
-                        n_inflow=INFLOW_STATE_COUNT[ac.rotor.inflow], rotor_blades=counts)
+                        n_inflow=INFLOW_STATE_COUNT[ac.rotor.inflow], rotor_blades=counts,
+                        pitch=ac.fuselage.pitch)
 
 
 def air_group(ac: Aircraft, sc: Scenario) -> Air:
@@ -119,7 +124,41 @@ def structure_group(ac: Aircraft) -> Structure:
 def gear_group(ac: Aircraft) -> Gear:
     g = ac.landing_gear
     return Gear(k_z=g.stiffness_z_N_per_m, c_z=g.damping_z_N_s_per_m, k_x=g.stiffness_x_N_per_m,
-                c_x=g.damping_x_N_s_per_m, p_ref=GEAR_FADE_M, x0=0.0)
+                c_x=g.damping_x_N_s_per_m, p_ref=GEAR_FADE_M, x0=0.0, pitch_arm=g.pitch_arm_m)
+
+
+def tail_group(ac: Aircraft) -> Tail:
+    """The horizontal tail, elevator and tail rotor (aero/tail.py); present only with fuselage pitch."""
+    t = ac.tail
+    return Tail(present=bool(ac.fuselage.pitch), area=t.area_m2, arm=t.arm_m, height=t.height_m,
+                lift_slope=t.lift_slope_per_rad, tau=t.elevator_tau, incidence=t.incidence_rad,
+                alpha_max=t.stall_rad, elevator_max=t.elevator_max_rad, wing_span=ac.wing.span_m,
+                rotor_T_max=t.rotor_thrust_max_N, rotor_tau=t.rotor_time_constant_s,
+                elevator_tau=t.elevator_time_constant_s)
+
+
+def pitch_inertia(compiled_tree, layout: Layout) -> float:
+    """The whole aircraft's pitch inertia about the fuselage CM (kg m^2): the attitude-attitude entry of the
+    mass matrix at the start (every joint at zero); 0 without fuselage pitch."""
+    if not layout.pitch:
+        return 0.0
+    from .multibody.system import MultibodySystem
+
+    M = MultibodySystem(compiled_tree, gravity=(0.0, 0.0, 0.0)).mass_matrix(np.zeros(layout.n_q))
+    i = layout.coordinate("attitude")
+    return float(M[i, i])
+
+
+def pitch_group(ac: Aircraft, compiled_tree, layout: Layout) -> PitchLaw:
+    """The pitch attitude controller (control/pitch.py), its loop shaped on the aircraft's pitch inertia."""
+    p, t = ac.pitch_control, ac.tail
+    # without a tail surface the tail rotor trims at every speed (the elevator's share never starts)
+    q_lo, q_hi = (p.blend_start_Pa, p.blend_end_Pa) if t.area_m2 > 0.0 else (math.inf, math.inf)
+    return PitchLaw(present=bool(ac.fuselage.pitch), inertia=pitch_inertia(compiled_tree, layout),
+                    omega=p.omega_rad_s, zeta=p.damping, k_i=p.integral_per_s3, arm=t.arm_m,
+                    q_lo=q_lo, q_hi=q_hi,
+                    elevator_area_slope=max(t.area_m2 * t.lift_slope_per_rad * t.elevator_tau, 1e-12),
+                    elevator_max=t.elevator_max_rad, attitude_cmd=p.attitude_rad)
 
 
 def schedule_group(sc: Scenario) -> Schedule:

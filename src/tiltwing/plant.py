@@ -15,7 +15,8 @@ Each stage below is one step of the evaluation; every stage is a short compiled 
     disk axes e_0 = wing -x, e_90 = n x e_0), blade-element loads at each blade's CM (aero/blade_element.py),
     thrust T = sum_k F_k . n, the hub moments M_c, L_s of the thrust distribution, hub flow V_ax = v_hub . n,
     V_ip = |v_hub - V_ax n| (v_hub relative to the air) and the azimuth of its downstream direction;
- 3. airframe: wing at its aerodynamic centre (aero/wing.py) with chord c = wing +z, normal n = wing -x, in two
+ 3. airframe (3c with fuselage pitch: the horizontal tail and the tail rotor, aero/tail.py, tail_stage):
+    wing at its aerodynamic centre (aero/wing.py) with chord c = wing +z, normal n = wing -x, in two
     parts when the slipstream is on: the immersed fraction f of the span (aero/slipstream.py) in the flight's
     wind plus the slipstream velocity -v_s n, the rest in the flight's wind; the fuselage flat plate
     (aero/fuselage.py) at its CM;
@@ -38,6 +39,7 @@ from numba import njit
 from .aero.blade_element import BladeAir, BladeKinematics, BladeLoads, blade_element_loads
 from .aero.fuselage import fuselage_drag
 from .aero.slipstream import immersed_fraction, slipstream_velocity
+from .aero.tail import downwash_velocity, elevator_rate, tail_rotor_thrust_rate, tail_surface_force
 from .aero.wing import wing_loads
 from .control.collective import advance_ratio, thrust_coefficient
 from .inflow.pitt_peters import inflow_rate
@@ -71,8 +73,9 @@ Fuselage = namedtuple("Fuselage", ["f_x", "f_z"])
 """flat-plate areas along X and Z (m^2)."""
 Structure = namedtuple("Structure", ["c_lag", "k_lag", "beta_droop", "beta_up", "k_stop", "c_stop"])
 """lag damper (N m s/rad) and spring (N m/rad); droop and up stop angles (rad), stiffness and damping."""
-Gear = namedtuple("Gear", ["k_z", "c_z", "k_x", "c_x", "p_ref", "x0"])
-"""gear stiffness and damping along Z and X (N/m, N s/m), brake fade length (m), brake anchor x (m)."""
+Gear = namedtuple("Gear", ["k_z", "c_z", "k_x", "c_x", "p_ref", "x0", "pitch_arm"])
+"""gear stiffness and damping along Z and X (N/m, N s/m), brake fade length (m), brake anchor x (m); with
+fuselage pitch, the distance of its two contacts ahead of and behind the CM (m)."""
 
 
 @njit(cache=True, _nrt=False)
@@ -360,6 +363,8 @@ def wing_stage(m, w):
         f += f_k
     S, ch, af, rho = m.wing.area, m.wing.chord, m.wing.airfoil, m.air.rho
     alpha, _, _, _ = wing_loads(c_hat, n_hat, W, rho, S * (1.0 - f) if f > 0.0 else S, ch, af, Fw, Mw)
+    for c in range(3):  # the part in the flight's wind: its lift sets the downwash at the tail (tail_stage)
+        w.tmp[9, c] = Fw[c]
     alpha_s, V_s = 0.0, 0.0
     for k in range(nr):
         if w.slip[k, 0] > 0.0:
@@ -378,6 +383,7 @@ def wing_stage(m, w):
     w.n_app[i, 1] += Mw[1] + r[2] * Fw[0] - r[0] * Fw[2]
     w.n_app[i, 2] += Mw[2] + r[0] * Fw[1] - r[1] * Fw[0]
     wing_outputs(g, W, Fw, alpha)
+    g[OUT.wing_My] = Mw[1]
     g[OUT.wing_alpha_slip] = alpha_s
     g[OUT.wing_V_slip] = V_s
     g[OUT.wing_immersed] = f
@@ -427,11 +433,96 @@ def structure_stage(m, w, y):
         iz, ib = a.lag[k], a.flap[k]
         w.q_joint[iz] += lag_damper_moment(q[iz], qd[iz], s.c_lag, s.k_lag)
         w.q_joint[ib] += flap_stop_moment(q[ib], qd[ib], s.beta_droop, s.beta_up, s.k_stop, s.c_stop)
-    Fx, Fz = gear_forces(q[a.x], q[a.z], qd[a.x], qd[a.z], gr.x0, gr.k_z, gr.c_z, gr.k_x, gr.c_x, gr.p_ref)
+    if a.attitude >= 0:
+        Fx, Fz = pitched_gear(m, w, y)
+    else:
+        Fx, Fz = gear_forces(q[a.x], q[a.z], qd[a.x], qd[a.z], gr.x0, gr.k_z, gr.c_z, gr.k_x, gr.c_x, gr.p_ref)
     w.q_joint[a.x] += Fx
     w.q_joint[a.z] += Fz
     w.diag[OUT.gear_Fx] = Fx
     w.diag[OUT.gear_Fz] = Fz
+
+
+@njit(cache=True, _nrt=False)
+def pitched_gear(m, w, y):
+    """The gear of a pitching fuselage: two contacts at x_f = +-l (Gear.pitch_arm) on the fuselage's axis at the
+    CM's height, each the paper's one-sided spring-damper and brake (structure.gear_forces) with half the
+    stiffness and damping. Contact i is at height z + l_i sin(theta) and forward position x + l_i (cos(theta) - 1)
+    from where it touches; its forces do virtual work through those, so Q_theta = sum_i l_i (fz_i cos(theta) -
+    fx_i sin(theta)) (into q_joint, gear_My). Returns (Q_x, Q_z); at theta = 0 they are the paper's gear's."""
+    a, gr = m.addr, m.gear
+    q, qd = y[a.q:], y[a.qdot:]
+    th, thd = q[a.attitude], qd[a.attitude]
+    c, s = math.cos(th), math.sin(th)
+    Qx = Qz = Qt = 0.0
+    for side in (1.0, -1.0):
+        l = side * gr.pitch_arm
+        fx, fz = gear_forces(q[a.x] + l * (c - 1.0), q[a.z] + l * s, qd[a.x] - l * s * thd, qd[a.z] + l * c * thd,
+                             gr.x0, 0.5 * gr.k_z, 0.5 * gr.c_z, 0.5 * gr.k_x, 0.5 * gr.c_x, gr.p_ref)
+        Qx += fx
+        Qz += fz
+        Qt += l * (fz * c - fx * s)
+    w.q_joint[a.attitude] += Qt
+    w.diag[OUT.gear_My] = Qt
+    return Qx, Qz
+
+
+@njit(cache=True, _nrt=False)
+def tail_stage(m, w, y):
+    """Stage 3c (fuselage pitch): the horizontal tail and the tail rotor at the tail point, (-l_t, 0, h_t) in the
+    fuselage frame, on the fuselage body (aero/tail.py). The tail's local flow = the flight's wind - (v_cm +
+    omega x r) + the wing's lifting-line downwash (from the lift of the wing's part in the flight's wind,
+    w.tmp[9] of wing_stage); the rotors' slipstream is not on it (docs/model.md). Its elevator and the tail
+    rotor's thrust are plant states (block tail)."""
+    a, d, t, g = m.addr, w.tree_data, m.tail, w.diag
+    i = a.fuselage
+    R, om = d.R[i], d.omega[i]
+    W, r, Fs, wd, Wwing, rw = w.tmp[0], w.tmp[1], w.tmp[2], w.tmp[3], w.tmp[4], w.tmp[5]
+    wing_point_flow(m, w, Wwing, rw)
+    Vw = math.sqrt(Wwing[0] ** 2 + Wwing[1] ** 2 + Wwing[2] ** 2)
+    Ff = w.tmp[9]
+    lift = w.tmp[6]
+    if Vw > 0.0:
+        fd = (Ff[0] * Wwing[0] + Ff[1] * Wwing[1] + Ff[2] * Wwing[2]) / (Vw * Vw)
+        for c in range(3):
+            lift[c] = Ff[c] - fd * Wwing[c]
+    else:
+        for c in range(3):
+            lift[c] = 0.0
+    downwash_velocity(lift, Vw, m.air.rho, t.wing_span, wd)
+    for c in range(3):
+        r[c] = -t.arm * R[c, 0] + t.height * R[c, 2]
+    W[0] = m.air.wind[0] - (d.v_c[i, 0] + om[1] * r[2] - om[2] * r[1]) + wd[0]
+    W[1] = m.air.wind[1] - (d.v_c[i, 1] + om[2] * r[0] - om[0] * r[2]) + wd[1]
+    W[2] = m.air.wind[2] - (d.v_c[i, 2] + om[0] * r[1] - om[1] * r[0]) + wd[2]
+    x_f, z_f = w.tmp[7], w.tmp[8]
+    for c in range(3):
+        x_f[c] = R[c, 0]
+        z_f[c] = R[c, 2]
+    T, delta = y[a.tail], y[a.tail + 1]
+    alpha = tail_surface_force(t, W, x_f, z_f, m.air.rho, delta, Fs)
+    F0, F1, F2 = Fs[0] + T * z_f[0], Fs[1] + T * z_f[1], Fs[2] + T * z_f[2]
+    w.f_app[i, 0] += F0
+    w.f_app[i, 1] += F1
+    w.f_app[i, 2] += F2
+    w.n_app[i, 0] += r[1] * F2 - r[2] * F1
+    w.n_app[i, 1] += r[2] * F0 - r[0] * F2
+    w.n_app[i, 2] += r[0] * F1 - r[1] * F0
+    g[OUT.tail_Fx] = Fs[0]
+    g[OUT.tail_Fz] = Fs[2]
+    g[OUT.tail_alpha] = alpha
+    g[OUT.tail_q] = 0.5 * m.air.rho * (W[0] * W[0] + W[1] * W[1] + W[2] * W[2])
+    g[OUT.downwash] = math.sqrt(wd[0] * wd[0] + wd[1] * wd[1] + wd[2] * wd[2])
+    g[OUT.tail_rotor_thrust] = T
+    g[OUT.elevator] = delta
+
+
+@njit(cache=True, _nrt=False)
+def tail_rates(m, w, y, u):
+    """d/dt of the tail rotor's thrust and of the elevator toward their commands u (fuselage pitch)."""
+    a = m.addr
+    w.ydot[a.tail] = tail_rotor_thrust_rate(y[a.tail], u[IN.tail_thrust], m.tail)
+    w.ydot[a.tail + 1] = elevator_rate(y[a.tail + 1], u[IN.elevator], m.tail)
 
 
 @njit(cache=True, _nrt=False)
@@ -451,6 +542,8 @@ def plant_loads(m, w, y):
     else:
         wing_stage(m, w)
         fuselage_stage(m, w)
+        if a.attitude >= 0:
+            tail_stage(m, w, y)
     structure_stage(m, w, y)
     mb.generalized_forces(m.tree, w.tree_data, w.f_app, w.n_app, m.air.gravity, w.q_joint)
     inflow_rates(m, w, y)
@@ -488,6 +581,8 @@ def plant_accelerations(m, w, y, u):
         w.gamma[i] = u[j] if j >= 0 else 0.0  # free: ignored; clamped: held at rest
     differential_collective(m, w, u)
     cyclic_pitch_drive(m, w, y, u)
+    if a.attitude >= 0:
+        tail_rates(m, w, y, u)
     mb.driven_solve(w.tree_data, a.driven, w.gamma, w.qddot, w.lam)
     for i in range(nq):
         w.ydot[a.q + i] = y[a.qdot + i]
@@ -579,5 +674,5 @@ def plant_derivatives(m, w, y, u):
 
 
 __all__ = ["Air", "Rotor", "Wing", "Fuselage", "Structure", "Gear", "kinematics", "rotor_loads", "wing_stage",
-           "fuselage_stage", "structure_stage", "plant_loads", "inflow_rates", "plant_accelerations",
+           "fuselage_stage", "structure_stage", "tail_stage", "pitched_gear", "plant_loads", "inflow_rates", "plant_accelerations",
            "mean_pitch", "rotor_mean_pitch", "cyclic_pitch_drive", "differential_collective", "plant_derivatives"]

@@ -174,7 +174,33 @@ def dataset_rows(rec) -> list[tuple]:
         ("azimuth_drift", T, psi - g[:, D["psi_sched"]], "rad", "driving-constraint drift of the azimuth"),
         ("phase", T, g[:, D["phase"]].astype(np.int8), "1", "flight phase (flag_meanings)"),
     ]
-    return rows + _blade_rows(rec, beta, theta, zeta) + _rotor_rows(rec)
+    return rows + _pitch_rows(rec) + _blade_rows(rec, beta, theta, zeta) + _rotor_rows(rec)
+
+
+#: the pitching fuselage's results (fuselage.pitch only): (name, output of layout.OUTPUTS, factor, units, text)
+PITCH_ROWS = (
+    ("tail_force_x", "tail_Fx", 1.0, "N", "horizontal tail's aerodynamic force along X"),
+    ("tail_force_z", "tail_Fz", 1.0, "N", "horizontal tail's aerodynamic force along Z"),
+    ("tail_alpha", "tail_alpha", RAD2DEG, "degree", "tail angle of attack in its local flow (without the elevator)"),
+    ("tail_dynamic_pressure", "tail_q", 1.0, "Pa", "dynamic pressure of the tail's local flow"),
+    ("tail_downwash", "downwash", 1.0, "m s-1", "the wing's lifting-line downwash velocity at the tail"),
+    ("tail_rotor_thrust", "tail_rotor_thrust", 1.0, "N", "tail rotor thrust along the fuselage's Z"),
+    ("tail_rotor_thrust_command", "tail_thrust_cmd", 1.0, "N", "tail rotor thrust command"),
+    ("elevator", "elevator", RAD2DEG, "degree", "elevator deflection (trailing edge down)"),
+    ("pitch_moment_command", "pitch_moment_cmd", 1.0, "N m", "pitch controller's moment demand, nose up"),
+    ("gear_pitch_moment", "gear_My", 1.0, "N m", "landing gear's moment on the attitude, nose up"),
+)
+
+
+def _pitch_rows(rec) -> list[tuple]:
+    """The attitude, its rate and the tail's rows of dataset_rows (none without fuselage pitch)."""
+    lay = rec.layout
+    if not lay.pitch:
+        return []
+    T, D = ("time",), OUT._asdict()
+    rows = [("attitude", T, rec.q("attitude") * RAD2DEG, "degree", "fuselage pitch attitude, nose up"),
+            ("attitude_rate", T, rec.qdot("attitude") * RAD2DEG, "degree s-1", "fuselage pitch rate, nose up")]
+    return rows + [(n, T, rec.diag[:, D[o]] * f, u, text) for n, o, f, u, text in PITCH_ROWS]
 
 
 #: per-rotor results (several rotors only): (name, output of layout.ROTOR_OUTPUTS, units, long name)

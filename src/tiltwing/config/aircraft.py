@@ -127,17 +127,20 @@ class Air(ConfigModel):
 
 
 class Fuselage(ConfigModel):
-    """Fuselage body L: translates in X and Z only (no rotation)."""
+    """Fuselage body L: translates in X and Z (the paper's); with ``pitch`` it also pitches about its CM."""
 
     mass_kg: Float = F(1490.0, "fuselage mass: the rest of the 2000 kg total after wing, hub and blades", "kg",
                        gt=0, **_MASS)
     inertia_kg_m2: Mat3 = F(((1100.0, 0.0, 0.0), (0.0, 17000.0, 0.0), (0.0, 0.0, 17000.0)),
-                            "inertia tensor about the fuselage centre of mass, fuselage frame (only "
-                            "translations are free, so it does not enter the motion; still positive definite)",
+                            "inertia tensor about the fuselage centre of mass, fuselage frame (its Y-Y entry "
+                            "is the pitch inertia when pitch = true; otherwise only translations are free and it "
+                            "does not enter the motion; still positive definite)",
                             "kg m^2", why=WHY_INERTIA, check=f"{INERTIA_CHECK}, {_EACH_INERTIA}")
     flat_plate_area_x_m2: Float = F(1.0, "flat-plate drag area f for flow along X (D = rho/2 |V| V f)", "m^2",
                                     ge=0, **_AREA)
     flat_plate_area_z_m2: Float = F(4.0, "flat-plate drag area f for flow along Z", "m^2", ge=0, **_AREA)
+    pitch: Bool = F(False, "the fuselage pitches about its centre of mass (coordinate attitude, nose up; needs a "
+                    "[tail]); false: it only translates (the paper's model)")
 
 
 class Wing(ConfigModel):
@@ -362,6 +365,60 @@ class LandingGear(ConfigModel):
                                    check="<= total mass / solver.step_s^2")
     damping_x_N_s_per_m: Float = F(4.0e4, "horizontal damping while in contact", "N s/m", ge=0, **_DAMPING,
                                    check="<= total mass / solver.step_s")
+    pitch_arm_m: Float = F(2.0, "with fuselage.pitch: the gear's two contacts lie this far ahead of and behind "
+                           "the centre of mass, at its height, each with half the stiffness and damping", "m",
+                           gt=0, **_LENGTH)
+
+
+class Tail(ConfigModel):
+    """Horizontal tail with an elevator and a tail rotor behind the fuselage CM (aero/tail.py); used only
+    with fuselage.pitch = true. Area 0: no tail surface (the tail rotor alone)."""
+
+    area_m2: Float = F(0.0, "horizontal tail area S_t", "m^2", ge=0, **_AREA)
+    arm_m: Float = F(8.0, "tail arm l_t: the tail's aerodynamic centre and the tail rotor behind the fuselage CM",
+                     "m", gt=0, **_LENGTH)
+    height_m: Float = F(1.0, "height of the tail above the fuselage CM", "m", ge=-MAX_LENGTH_M,
+                        why_min=WHY_LENGTH, **_LENGTH)
+    lift_slope_per_rad: Float = F(4.0, "tail lift-curve slope a_t (finite span)", "1/rad", gt=0, le=2.0 * math.pi,
+                                  why="thin-airfoil theory's 2 pi bounds a finite surface's slope")
+    elevator_tau: Float = F(0.5, "elevator effectiveness tau = d alpha / d delta_e (flap theory)", "1", gt=0,
+                            le=1, why="a flap cannot turn the flow more than the whole surface")
+    incidence_deg: Float = F(0.0, "tail incidence i_t to the fuselage axis", "deg", ge=-15, le=15)
+    stall_deg: Float = F(15.0, "tail angle of attack (with the elevator) beyond which its lift stays constant",
+                         "deg", gt=0, le=30)
+    elevator_max_deg: Float = F(25.0, "elevator travel, each way", "deg", gt=0, le=45)
+    rotor_thrust_max_N: Float = F(1.0e4, "tail rotor thrust limit, each way (thrust along the fuselage's Z)", "N",
+                                  gt=0, le=1e7, why="a tail rotor of any aircraft this model flies")
+    rotor_time_constant_s: Float = F(0.1, "tail rotor thrust lag tau_t (first order)", "s", gt=0, le=10)
+    elevator_time_constant_s: Float = F(0.05, "elevator servo lag tau_e (first order)", "s", gt=0, le=10)
+
+    incidence_rad = si("incidence_deg", DEG, "rad")
+    stall_rad = si("stall_deg", DEG, "rad")
+    elevator_max_rad = si("elevator_max_deg", DEG, "rad")
+
+
+class PitchControl(ConfigModel):
+    """The pitch attitude controller (control/pitch.py): attitude, rate and integral feedback, split between the
+    tail rotor (low dynamic pressure) and the elevator (high)."""
+
+    omega_rad_s: Float = F(2.0, "natural frequency w_n of the attitude loop", "rad/s", gt=0, le=20,
+                           why="well below the rotor and tail-rotor lag dynamics")
+    damping: Float = F(0.9, "damping ratio zeta of the attitude loop", "1", gt=0, le=3)
+    integral_per_s3: Float = F(1.0, "integral gain k_i (M_c = -I (w_n^2 e + 2 zeta w_n de/dt + k_i int e))",
+                               "1/s^3", ge=0, le=100)
+    blend_start_Pa: Float = F(400.0, "tail dynamic pressure where the elevator starts to take over", "Pa", ge=0,
+                              le=1e5)
+    blend_end_Pa: Float = F(2000.0, "tail dynamic pressure above which the elevator alone trims", "Pa", gt=0,
+                            le=1e5, check="> blend_start_Pa")
+    attitude_deg: Float = F(0.0, "commanded pitch attitude, nose up", "deg", ge=-30, le=30)
+
+    attitude_rad = si("attitude_deg", DEG, "rad")
+
+    @model_validator(mode="after")
+    def _check(self) -> PitchControl:
+        if self.blend_end_Pa <= self.blend_start_Pa:
+            raise fail(("blend_end_Pa", self.blend_end_Pa, f"> blend_start_Pa = {self.blend_start_Pa:g} Pa"))
+        return self
 
 
 #: thickness/chord used for the small section terms of the default blade inertia (NACA 0012)
@@ -378,6 +435,8 @@ class Aircraft(ConfigModel):
     rotor: Rotor = F(Rotor, "rotor")
     blade: Blade = F(Blade, "blade and links")
     landing_gear: LandingGear = F(LandingGear, "landing gear")
+    tail: Tail = F(Tail, "horizontal tail, elevator and tail rotor (with fuselage.pitch)")
+    pitch_control: PitchControl = F(PitchControl, "pitch attitude controller (with fuselage.pitch)")
     rotors: tuple[RotorPlace, ...] = F((), "the rotors along the wing ([[rotors]] tables); none: the paper's "
                                        "single rotor on the wing's centre line", check=f"at most {MAX_ROTORS}")
 
@@ -493,6 +552,7 @@ class Aircraft(ConfigModel):
             flap_link_mass=b.flap_link_mass_kg, pitch_link_mass=b.pitch_link_mass_kg,
             link_inertia=b.link_inertia_kg_m2, blade_mass=b.mass_kg, blade_cm_radius=self.blade_cm_radius_m,
             blade_inertia=tuple(self.blade_inertia_kg_m2), rotors=self.rotor_places,
+            fuselage_pitch=bool(self.fuselage.pitch),
         )
 
     @property

@@ -1,0 +1,121 @@
+"""The pitching fuselage with a horizontal tail, an elevator and a tail rotor (aero/tail.py, control/pitch.py).
+
+The reference aircraft with fuselage.pitch = true and a tail flies the paper's flight (extended to a steady
+cruise). Checked against things the code does not compute that way:
+
+* pitch trim by a hand moment balance about the fuselage CM: in steady flight (averaged over a rotor
+  revolution) the tail's moment (its surface force and the tail rotor's thrust at the tail point) equals minus
+  the sum of the others -- each rotor's aerodynamic force and moment (moved from the wing pivot), the wing's
+  force at its aerodynamic centre and its moment, and the gravity of every body, summed here from the bodies'
+  masses and centres (r x F, y components) -- within the residual of the unsteady terms;
+* the attitude held within 2 deg through the conversion, the paper's flight otherwise kept (altitude, speed);
+* the elevator trims in cruise and the tail rotor in hover (the blend by dynamic pressure);
+* bad input: the fields named with their limits.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from tiltwing.config import DEG, FT, KT, ConfigError, aircraft_from_dict, load_aircraft, load_scenario, scenario_from_dict
+from tiltwing.layout import OUT
+from tiltwing.multibody.system import MultibodySystem
+from tiltwing.timeloop import Simulation, run
+
+TAIL = dict(area_m2=3.0, arm_m=6.0, height_m=1.0, lift_slope_per_rad=4.0, elevator_tau=0.5,
+            rotor_thrust_max_N=5000.0)
+END_S = 40.0  # s: the paper's flight held at 200 kt for 10 s more (a steady cruise)
+
+
+def pitched_aircraft_dict():
+    d = load_aircraft().model_dump(mode="json")
+    d["fuselage"]["pitch"] = True
+    d["tail"].update(TAIL)
+    return d
+
+
+@pytest.fixture(scope="module")
+def flight():
+    ac = aircraft_from_dict(pitched_aircraft_dict())
+    d = load_scenario().model_dump(mode="json")
+    d["solver"]["end_time_s"] = END_S
+    sim = Simulation(ac, scenario_from_dict(d))
+    assert run(sim) is None
+    return ac, sim, sim.records(0, sim.n_rec)
+
+
+def moments_about_cm(ac, sim, rec, i):
+    """(tail moment, the other moments) about the fuselage CM along world Y (N m) at record i, by hand."""
+    m, lay = sim.model, sim.layout
+    q, g = rec.y[i, lay.blocks["q"]], rec.diag[i]
+    kin = MultibodySystem(m.tree).kinematics(q)
+    c_f, R_f = kin["c"][lay.body("fuselage")], kin["R"][lay.body("fuselage")]
+
+    def my(r, fx, fz):  # (r x F)_y of a force in the X-Z plane
+        return r[2] * fx - r[0] * fz
+
+    # gravity: every body's weight at its centre
+    grav = sum(my(kin["c"][b] - c_f, 0.0, -m.tree.mass[b] * ac.air.gravity_m_s2) for b in range(len(q)))
+    # rotors: force and moment about the wing pivot, moved to the CM
+    pivot = kin["o"][lay.body("wing")]
+    rot = 0.0
+    for r in range(lay.n_rotors):
+        F = [g[lay.rotor_output(r, n)] for n in ("Fx", "Fy", "Fz")]
+        rot += g[lay.rotor_output(r, "My")] + my(pivot - c_f, F[0], F[2])
+    # wing: force at its aerodynamic centre, plus its moment there
+    ac_pt = pivot + kin["R"][lay.body("wing")] @ np.array(ac.wing.aero_centre_offset_m)
+    wing = my(ac_pt - c_f, g[OUT.wing_Fx], g[OUT.wing_Fz]) + g[OUT.wing_My]
+    # tail: surface force and tail rotor thrust (along the fuselage's Z) at the tail point
+    r_t = R_f @ np.array([-ac.tail.arm_m, 0.0, ac.tail.height_m])
+    T = rec.y[i, lay.blocks["tail"].start]
+    tail = my(r_t, g[OUT.tail_Fx] + T * R_f[0, 2], g[OUT.tail_Fz] + T * R_f[2, 2])
+    return tail, grav + rot + wing
+
+
+def window(rec, t0, t1):
+    return np.flatnonzero((rec.t >= t0) & (rec.t < t1))
+
+
+@pytest.mark.parametrize("t0, t1, device", [(12.5, 13.5, "tail rotor"), (38.0, 40.0, "elevator")])
+def test_pitch_trim_is_the_hand_moment_balance(flight, t0, t1, device):
+    ac, sim, rec = flight
+    idx = window(rec, t0, t1)
+    tail, other = np.array([moments_about_cm(ac, sim, rec, i) for i in idx]).T
+    print(f"{device}: tail {tail.mean():.1f} N m, others {other.mean():.1f} N m")
+    # the other moments are hundreds to thousands of N m; the tail balances them to the unsteady residual
+    assert abs(tail.mean() + other.mean()) < 0.05 * max(abs(other.mean()), 200.0)
+    assert np.abs(rec.q("attitude")[idx]).max() < 2.0 * DEG
+
+
+def test_attitude_held_within_2_deg_through_the_conversion_and_the_flight_kept(flight):
+    ac, sim, rec = flight
+    lay = sim.layout
+    att = rec.q("attitude")
+    conv = window(rec, sim.model.schedule.t_conv0, sim.model.schedule.t_cruise0 + 4.0)
+    print("max |attitude| in the conversion (deg):", np.abs(att[conv]).max() / DEG)
+    assert np.abs(att[conv]).max() < 2.0 * DEG
+    z = rec.q("z") - lay.static_z
+    i12, i30 = np.argmin(abs(rec.t - 12.0)), np.argmin(abs(rec.t - 30.0))
+    assert abs(z[i12] / FT - 200.09) < 5.0  # the paper's altitude within a few ft
+    assert abs(rec.qdot("x")[i30] / KT - 199.41) < 5.0
+
+
+def test_tail_rotor_in_hover_elevator_in_cruise(flight):
+    ac, sim, rec = flight
+    g = rec.diag
+    h, c = window(rec, 12.5, 13.5), window(rec, 38.0, 40.0)
+    assert np.all(g[h, OUT.elevator] == pytest.approx(0.0, abs=1e-9))  # below the blend: the tail rotor alone
+    assert np.all(np.abs(g[c, OUT.tail_thrust_cmd]) < 1e-9)  # above it: the elevator alone
+    assert g[c, OUT.tail_q].min() > ac.pitch_control.blend_end_Pa
+
+
+def test_bad_tail_and_pitch_control_inputs_name_the_field_and_limit():
+    d = pitched_aircraft_dict()
+    d["tail"]["elevator_tau"] = 1.5
+    d["pitch_control"]["blend_end_Pa"] = 100.0
+    with pytest.raises(ConfigError) as e:
+        aircraft_from_dict(d)
+    text = str(e.value)
+    assert "tail.elevator_tau" in text and "1" in text
+    assert "pitch_control.blend_end_Pa" in text and "blend_start_Pa = 400" in text
