@@ -25,13 +25,16 @@ from tiltwing.timeloop import Simulation, run
 
 TAIL = dict(area_m2=3.0, arm_m=6.0, height_m=1.0, lift_slope_per_rad=4.0, elevator_tau=0.5,
             rotor_thrust_max_N=5000.0)
-END_S = 40.0  # s: the paper's flight held at 200 kt for 10 s more (a steady cruise)
+HOLD_S = 8.0  # s: the paper's hover held this much longer (a steady hover), the later phases delayed by it
+END_S = 48.0  # s: and the cruise at 200 kt held to here (a steady cruise)
+HOVER, CRUISE = (16.0, 20.0), (44.0, 48.0)  # s: the trim windows
 
 
 def pitched_aircraft_dict():
     d = load_aircraft().model_dump(mode="json")
     d["fuselage"]["pitch"] = True
     d["tail"].update(TAIL)
+    d["wing"]["cm_offset_m"] = [0.2, 0.0, 0.0]  # the wing's CM 0.2 m ahead of its pivot: a moment to trim in hover
     return d
 
 
@@ -39,14 +42,19 @@ def pitched_aircraft_dict():
 def flight():
     ac = aircraft_from_dict(pitched_aircraft_dict())
     d = load_scenario().model_dump(mode="json")
-    d["solver"]["end_time_s"] = END_S
+    d["hover"]["end_s"] += HOLD_S
+    for k in ("start_s", "end_s", "knee_s"):
+        d["conversion"][k] += HOLD_S
+    d["cruise"]["start_s"] += HOLD_S
+    d["solver"]["end_time_s"] = d["cruise"]["end_s"] = END_S
     sim = Simulation(ac, scenario_from_dict(d))
     assert run(sim) is None
     return ac, sim, sim.records(0, sim.n_rec)
 
 
-def moments_about_cm(ac, sim, rec, i):
-    """(tail moment, the other moments) about the fuselage CM along world Y (N m) at record i, by hand."""
+def moments_about_cm(ac, sim, rec, i, a_f):
+    """(tail moment, the other moments) about the fuselage CM along world Y (N m) at record i, by hand; a_f =
+    (a_x, a_z), the fuselage CM's acceleration: in its frame every body's weight carries -m a_f (d'Alembert)."""
     m, lay = sim.model, sim.layout
     q, g = rec.y[i, lay.blocks["q"]], rec.diag[i]
     kin = MultibodySystem(m.tree).kinematics(q)
@@ -55,8 +63,9 @@ def moments_about_cm(ac, sim, rec, i):
     def my(r, fx, fz):  # (r x F)_y of a force in the X-Z plane
         return r[2] * fx - r[0] * fz
 
-    # gravity: every body's weight at its centre
-    grav = sum(my(kin["c"][b] - c_f, 0.0, -m.tree.mass[b] * ac.air.gravity_m_s2) for b in range(len(q)))
+    # gravity and the frame's acceleration: every body's weight and -m a_f at its centre
+    grav = sum(my(kin["c"][b] - c_f, -m.tree.mass[b] * a_f[0], -m.tree.mass[b] * (ac.air.gravity_m_s2 + a_f[1]))
+               for b in range(len(q)))
     # rotors: force and moment about the wing pivot, moved to the CM
     pivot = kin["o"][lay.body("wing")]
     rot = 0.0
@@ -77,14 +86,15 @@ def window(rec, t0, t1):
     return np.flatnonzero((rec.t >= t0) & (rec.t < t1))
 
 
-@pytest.mark.parametrize("t0, t1, device", [(12.5, 13.5, "tail rotor"), (38.0, 40.0, "elevator")])
-def test_pitch_trim_is_the_hand_moment_balance(flight, t0, t1, device):
+@pytest.mark.parametrize("span, device", [(HOVER, "tail rotor"), (CRUISE, "elevator")])
+def test_pitch_trim_is_the_hand_moment_balance(flight, span, device):
     ac, sim, rec = flight
-    idx = window(rec, t0, t1)
-    tail, other = np.array([moments_about_cm(ac, sim, rec, i) for i in idx]).T
+    idx = window(rec, *span)
+    a_x, a_z = (np.gradient(rec.qdot(n), rec.t) for n in ("x", "z"))
+    tail, other = np.array([moments_about_cm(ac, sim, rec, i, (a_x[i], a_z[i])) for i in idx]).T
     print(f"{device}: tail {tail.mean():.1f} N m, others {other.mean():.1f} N m")
-    # the other moments are hundreds to thousands of N m; the tail balances them to the unsteady residual
-    assert abs(tail.mean() + other.mean()) < 0.05 * max(abs(other.mean()), 200.0)
+    # measured: 0.1 N m of 386 (hover), 0.2 N m of 7176 (cruise); the unsteady residual of a steady flight
+    assert abs(tail.mean() + other.mean()) < 1e-3 * abs(other.mean()) + 1.0
     assert np.abs(rec.q("attitude")[idx]).max() < 2.0 * DEG
 
 
@@ -96,15 +106,15 @@ def test_attitude_held_within_2_deg_through_the_conversion_and_the_flight_kept(f
     print("max |attitude| in the conversion (deg):", np.abs(att[conv]).max() / DEG)
     assert np.abs(att[conv]).max() < 2.0 * DEG
     z = rec.q("z") - lay.static_z
-    i12, i30 = np.argmin(abs(rec.t - 12.0)), np.argmin(abs(rec.t - 30.0))
+    i12, i_end = np.argmin(abs(rec.t - 12.0)), len(rec.t) - 1
     assert abs(z[i12] / FT - 200.09) < 5.0  # the paper's altitude within a few ft
-    assert abs(rec.qdot("x")[i30] / KT - 199.41) < 5.0
+    assert abs(rec.qdot("x")[i_end] / KT - 200.0) < 2.0
 
 
 def test_tail_rotor_in_hover_elevator_in_cruise(flight):
     ac, sim, rec = flight
     g = rec.diag
-    h, c = window(rec, 12.5, 13.5), window(rec, 38.0, 40.0)
+    h, c = window(rec, *HOVER), window(rec, *CRUISE)
     assert np.all(g[h, OUT.elevator] == pytest.approx(0.0, abs=1e-9))  # below the blend: the tail rotor alone
     assert np.all(np.abs(g[c, OUT.tail_thrust_cmd]) < 1e-9)  # above it: the elevator alone
     assert g[c, OUT.tail_q].min() > ac.pitch_control.blend_end_Pa

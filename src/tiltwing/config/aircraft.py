@@ -401,10 +401,10 @@ class PitchControl(ConfigModel):
     """The pitch attitude controller (control/pitch.py): attitude, rate and integral feedback, split between the
     tail rotor (low dynamic pressure) and the elevator (high)."""
 
-    omega_rad_s: Float = F(2.0, "natural frequency w_n of the attitude loop", "rad/s", gt=0, le=20,
+    omega_rad_s: Float = F(6.0, "natural frequency w_n of the attitude loop", "rad/s", gt=0, le=20,
                            why="well below the rotor and tail-rotor lag dynamics")
-    damping: Float = F(0.9, "damping ratio zeta of the attitude loop", "1", gt=0, le=3)
-    integral_per_s3: Float = F(1.0, "integral gain k_i (M_c = -I (w_n^2 e + 2 zeta w_n de/dt + k_i int e))",
+    damping: Float = F(0.8, "damping ratio zeta of the attitude loop", "1", gt=0, le=3)
+    integral_per_s3: Float = F(40.0, "integral gain k_i (M_c = -I (w_n^2 e + 2 zeta w_n de/dt + k_i int e))",
                                "1/s^3", ge=0, le=100)
     blend_start_Pa: Float = F(400.0, "tail dynamic pressure where the elevator starts to take over", "Pa", ge=0,
                               le=1e5)
