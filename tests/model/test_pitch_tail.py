@@ -129,3 +129,8 @@ def test_bad_tail_and_pitch_control_inputs_name_the_field_and_limit():
     text = str(e.value)
     assert "tail.elevator_tau" in text and "1" in text
     assert "pitch_control.blend_end_Pa" in text and "blend_start_Pa = 400" in text
+    d = pitched_aircraft_dict()
+    d["pitch_control"]["omega_rad_s"] = 2.0  # k_i = 40 beyond the Routh limit 2 x 0.8 x 8 = 12.8
+    with pytest.raises(ConfigError) as e:
+        aircraft_from_dict(d)
+    assert "pitch_control.integral_per_s3" in str(e.value) and "12.8" in str(e.value)

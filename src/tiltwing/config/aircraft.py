@@ -405,7 +405,7 @@ class PitchControl(ConfigModel):
                            why="well below the rotor and tail-rotor lag dynamics")
     damping: Float = F(0.8, "damping ratio zeta of the attitude loop", "1", gt=0, le=3)
     integral_per_s3: Float = F(40.0, "integral gain k_i (M_c = -I (w_n^2 e + 2 zeta w_n de/dt + k_i int e))",
-                               "1/s^3", ge=0, le=100)
+                               "1/s^3", ge=0, le=100, check="< 2 damping omega_rad_s^3 (Routh)")
     blend_start_Pa: Float = F(400.0, "tail dynamic pressure where the elevator starts to take over", "Pa", ge=0,
                               le=1e5)
     blend_end_Pa: Float = F(2000.0, "tail dynamic pressure above which the elevator alone trims", "Pa", gt=0,
@@ -416,8 +416,16 @@ class PitchControl(ConfigModel):
 
     @model_validator(mode="after")
     def _check(self) -> PitchControl:
+        problems = []
         if self.blend_end_Pa <= self.blend_start_Pa:
-            raise fail(("blend_end_Pa", self.blend_end_Pa, f"> blend_start_Pa = {self.blend_start_Pa:g} Pa"))
+            problems.append(("blend_end_Pa", self.blend_end_Pa, f"> blend_start_Pa = {self.blend_start_Pa:g} Pa"))
+        k_max = 2.0 * self.damping * self.omega_rad_s ** 3  # Routh: s^3 + 2 zeta w s^2 + w^2 s + k_i stable
+        if self.integral_per_s3 >= k_max:
+            problems.append(("integral_per_s3", self.integral_per_s3,
+                             f"< 2 damping omega_rad_s^3 = {k_max:.4g} 1/s^3 (Routh: the attitude loop is unstable "
+                             "beyond it)"))
+        if problems:
+            raise fail(*problems)
         return self
 
 
