@@ -3,11 +3,12 @@
 The reference aircraft with fuselage.pitch = true and a tail flies the paper's flight (extended to a steady
 cruise). Checked against things the code does not compute that way:
 
-* pitch trim by a hand moment balance about the fuselage CM: in steady flight (averaged over a rotor
+* pitch trim by a hand moment balance about the fuselage CM: at rest on the gear and in steady flight (averaged over a rotor
   revolution) the tail's moment (its surface force and the tail rotor's thrust at the tail point) equals minus
   the sum of the others -- each rotor's aerodynamic force and moment (moved from the wing pivot), the wing's
-  force at its aerodynamic centre and its moment, and the gravity of every body, summed here from the bodies'
-  masses and centres (r x F, y components) -- within the residual of the unsteady terms;
+  force at its aerodynamic centre and its moment, the gravity of every body and the d'Alembert force of the
+  fuselage CM's acceleration, summed here from the bodies' masses and centres (r x F, y components), and on the
+  ground the gear's moment -- within the residual of the unsteady terms;
 * the attitude held within 2 deg through the conversion, the paper's flight otherwise kept (altitude, speed);
 * the elevator trims in cruise and the tail rotor in hover (the blend by dynamic pressure);
 * bad input: the fields named with their limits.
@@ -27,7 +28,7 @@ TAIL = dict(area_m2=3.0, arm_m=6.0, height_m=1.0, lift_slope_per_rad=4.0, elevat
             rotor_thrust_max_N=5000.0)
 HOLD_S = 8.0  # s: the paper's hover held this much longer (a steady hover), the later phases delayed by it
 END_S = 48.0  # s: and the cruise at 200 kt held to here (a steady cruise)
-HOVER, CRUISE = (16.0, 20.0), (44.0, 48.0)  # s: the trim windows
+GROUND, HOVER, CRUISE = (0.8, 1.0), (16.0, 20.0), (44.0, 48.0)  # s: the trim windows (ground: before spin-up)
 
 
 def pitched_aircraft_dict():
@@ -79,22 +80,25 @@ def moments_about_cm(ac, sim, rec, i, a_f):
     r_t = R_f @ np.array([-ac.tail.arm_m, 0.0, ac.tail.height_m])
     T = rec.y[i, lay.blocks["tail"].start]
     tail = my(r_t, g[OUT.tail_Fx] + T * R_f[0, 2], g[OUT.tail_Fz] + T * R_f[2, 2])
-    return tail, grav + rot + wing
+    # the gear's pitch moment (nose up = -Y), from its two contacts (plant.pitched_gear)
+    return tail, grav + rot + wing - g[OUT.gear_My]
 
 
 def window(rec, t0, t1):
     return np.flatnonzero((rec.t >= t0) & (rec.t < t1))
 
 
-@pytest.mark.parametrize("span, device", [(HOVER, "tail rotor"), (CRUISE, "elevator")])
+@pytest.mark.parametrize("span, device", [(GROUND, "gear and tail rotor"), (HOVER, "tail rotor"),
+                                          (CRUISE, "elevator")])
 def test_pitch_trim_is_the_hand_moment_balance(flight, span, device):
     ac, sim, rec = flight
     idx = window(rec, *span)
     a_x, a_z = (np.gradient(rec.qdot(n), rec.t) for n in ("x", "z"))
     tail, other = np.array([moments_about_cm(ac, sim, rec, i, (a_x[i], a_z[i])) for i in idx]).T
     print(f"{device}: tail {tail.mean():.1f} N m, others {other.mean():.1f} N m")
-    # measured: 0.1 N m of 386 (hover), 0.2 N m of 7176 (cruise); the unsteady residual of a steady flight
-    assert abs(tail.mean() + other.mean()) < 1e-3 * abs(other.mean()) + 1.0
+    # measured: 0.8 N m of 147 on the ground (the gear's pitch mode, zeta 0.3, still ringing), 0.1 N m of 386
+    # (hover), 0.2 N m of 7176 (cruise): the unsteady residual of a steady state
+    assert abs(tail.mean() + other.mean()) < 1e-3 * abs(other.mean()) + 2.0
     assert np.abs(rec.q("attitude")[idx]).max() < 2.0 * DEG
 
 
@@ -134,3 +138,14 @@ def test_bad_tail_and_pitch_control_inputs_name_the_field_and_limit():
     with pytest.raises(ConfigError) as e:
         aircraft_from_dict(d)
     assert "pitch_control.integral_per_s3" in str(e.value) and "12.8" in str(e.value)
+
+
+def test_results_carry_the_attitude_in_degrees(flight):
+    from tiltwing.results import build_dataset
+
+    ac, sim, rec = flight
+    ds = build_dataset(rec)
+    assert ds.attitude.attrs["units"] == "degree" and ds.attitude_rate.attrs["units"] == "degree s-1"
+    np.testing.assert_allclose(ds.attitude.values * DEG, rec.q("attitude"), rtol=1e-12, atol=0.0)
+    np.testing.assert_allclose(ds.attitude_rate.values * DEG, rec.qdot("attitude"), rtol=1e-12, atol=0.0)
+    assert "tail_rotor_thrust" in ds and "elevator" in ds
