@@ -21,8 +21,8 @@ Blade frame at zero joint angles: e1 = r (radial out), e2 = t = n x r (toward th
 
 Fuselage pitch (``TiltwingMassGeometry.fuselage_pitch``): the carriage is followed by a massless ``heave`` body
 (prismatic along Z, coordinate z) and the fuselage turns about -Y through its CM (coordinate ``attitude``, nose
-up), carrying the wing; attitude = 0 moves every body as the paper's tree does. Not yet used by the model
-(model.py builds the paper's translating fuselage).
+up), carrying the wing; attitude = 0 moves every body as the paper's tree does. model.py builds it when the
+aircraft file says fuselage.pitch = true (docs/model.md, "Fuselage pitch").
 
 Several rotors (``TiltwingMassGeometry.rotors``: spanwise station y_r, spin s_r = +1 counter-clockwise seen
 from +n or -1 clockwise, blade count): rotor r's hub sits at (0, y_r, hub_distance) in the wing frame, and its
