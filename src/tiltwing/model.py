@@ -128,9 +128,9 @@ def gear_group(ac: Aircraft) -> Gear:
 
 
 def tail_group(ac: Aircraft) -> Tail:
-    """The horizontal tail, elevator and tail rotor (aero/tail.py); present only with fuselage pitch."""
+    """The horizontal tail, elevator and tail rotor (aero/tail.py); the plant uses it only with fuselage pitch."""
     t = ac.tail
-    return Tail(present=bool(ac.fuselage.pitch), area=t.area_m2, arm=t.arm_m, height=t.height_m,
+    return Tail(area=t.area_m2, arm=t.arm_m, height=t.height_m,
                 lift_slope=t.lift_slope_per_rad, tau=t.elevator_tau, incidence=t.incidence_rad,
                 alpha_max=t.stall_rad, elevator_max=t.elevator_max_rad, wing_span=ac.wing.span_m,
                 rotor_T_max=t.rotor_thrust_max_N, rotor_tau=t.rotor_time_constant_s,
@@ -154,7 +154,7 @@ def pitch_group(ac: Aircraft, compiled_tree, layout: Layout) -> PitchLaw:
     p, t = ac.pitch_control, ac.tail
     # without a tail surface the tail rotor trims at every speed (the elevator's share never starts)
     q_lo, q_hi = (p.blend_start_Pa, p.blend_end_Pa) if t.area_m2 > 0.0 else (math.inf, math.inf)
-    return PitchLaw(present=bool(ac.fuselage.pitch), inertia=pitch_inertia(compiled_tree, layout),
+    return PitchLaw(inertia=pitch_inertia(compiled_tree, layout),
                     omega=p.omega_rad_s, zeta=p.damping, k_i=p.integral_per_s3, arm=t.arm_m,
                     q_lo=q_lo, q_hi=q_hi,
                     elevator_area_slope=max(t.area_m2 * t.lift_slope_per_rad * t.elevator_tau, 1e-12),

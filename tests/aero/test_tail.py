@@ -10,7 +10,7 @@ import pytest
 from tiltwing.aero.tail import Tail, downwash_velocity, elevator_rate, tail_rotor_thrust_rate, tail_surface_force
 
 RHO = 1.225
-TAIL = Tail(present=True, area=3.0, arm=6.0, height=1.0, lift_slope=4.0, tau=0.5, incidence=0.0,
+TAIL = Tail(area=3.0, arm=6.0, height=1.0, lift_slope=4.0, tau=0.5, incidence=0.0,
             alpha_max=math.radians(15.0), elevator_max=math.radians(25.0), wing_span=8.0, rotor_T_max=5000.0,
             rotor_tau=0.1, elevator_tau=0.05)
 X, Z = np.array([1.0, 0.0, 0.0]), np.array([0.0, 0.0, 1.0])

@@ -33,9 +33,9 @@ from collections import namedtuple
 
 from numba import njit
 
-Tail = namedtuple("Tail", ["present", "area", "arm", "height", "lift_slope", "tau", "incidence", "alpha_max",
+Tail = namedtuple("Tail", ["area", "arm", "height", "lift_slope", "tau", "incidence", "alpha_max",
                            "elevator_max", "wing_span", "rotor_T_max", "rotor_tau", "elevator_tau"])
-"""present (bool: a tail on a pitching fuselage); area S_t (m^2); arm l_t behind the fuselage CM (m) and
+"""Area S_t (m^2); arm l_t behind the fuselage CM (m) and
 height h_t above it (m), fuselage frame; lift slope a_t (1/rad); elevator effectiveness tau (1); incidence i_t
 (rad); stall limit alpha_max (rad); elevator travel (rad); the wing's span b (m, for the downwash); tail rotor
 thrust limit T_max (N) and its time constant tau_t (s); the elevator servo's time constant tau_e (s)."""

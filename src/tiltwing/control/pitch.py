@@ -23,9 +23,9 @@ from collections import namedtuple
 
 from numba import njit
 
-PitchLaw = namedtuple("PitchLaw", ["present", "inertia", "omega", "zeta", "k_i", "arm", "q_lo", "q_hi",
+PitchLaw = namedtuple("PitchLaw", ["inertia", "omega", "zeta", "k_i", "arm", "q_lo", "q_hi",
                                    "elevator_area_slope", "elevator_max", "attitude_cmd"])
-"""present (bool); pitch inertia I (kg m^2); w_n (rad/s); zeta (1); k_i (1/s^3); tail arm l_t (m); blend
+"""Pitch inertia I (kg m^2); w_n (rad/s); zeta (1); k_i (1/s^3); tail arm l_t (m); blend
 dynamic pressures q_lo, q_hi (Pa); S_t a_t tau (m^2/rad); elevator travel (rad); commanded attitude (rad)."""
 
 
