@@ -20,6 +20,7 @@ import numpy as np
 import pytest
 
 from tiltwing.config import DEG, FT, KT, ConfigError, aircraft_from_dict, load_aircraft, load_scenario, scenario_from_dict
+from tiltwing.flight_control import K_CONVERSION, K_CRUISE
 from tiltwing.layout import OUT
 from tiltwing.multibody.system import MultibodySystem
 from tiltwing.timeloop import Simulation, run
@@ -106,7 +107,9 @@ def test_attitude_held_within_2_deg_through_the_conversion_and_the_flight_kept(f
     ac, sim, rec = flight
     lay = sim.layout
     att = rec.q("attitude")
-    conv = window(rec, sim.model.schedule.t_conv0, sim.model.schedule.t_cruise0 + 4.0)
+    sch = sim.model.schedule
+    kinds = list(sch.kind)
+    conv = window(rec, sch.t0[kinds.index(K_CONVERSION)], sch.t0[kinds.index(K_CRUISE)] + 4.0)
     print("max |attitude| in the conversion (deg):", np.abs(att[conv]).max() / DEG)
     assert np.abs(att[conv]).max() < 2.0 * DEG
     z = rec.q("z") - lay.static_z
