@@ -57,9 +57,10 @@ def gear_load_fraction(z, p_ref):
 
 
 @njit(cache=True)
-def brake_anchor_rate(x, x_dot, z, x_a, p_ref, tau_a):
-    """dx_a/dt of the brake anchor (m/s): frozen under full load, carried with the fuselage off the ground."""
-    return (1.0 - gear_load_fraction(z, p_ref)) * (x_dot + (x - x_a) / tau_a)
+def brake_anchor_rate(x, x_dot, x_a, load, tau_a):
+    """dx_a/dt of the brake anchor (m/s) at the gear's load fraction s = load: frozen under full load, carried
+    with the fuselage off the ground."""
+    return (1.0 - load) * (x_dot + (x - x_a) / tau_a)
 
 
 @njit(cache=True)
