@@ -650,11 +650,25 @@ def _silence_stdout() -> None:
         pass
 
 
+def _without_dask() -> None:
+    """Mark Dask as absent in a command's own process that makes no Dask arrays (every command but sweep).
+
+    xarray looks for Dask the first time it builds a Variable (its duck-array check imports dask.array) and
+    when it writes a file (the scheduler's write lock imports distributed): 1.5-2 s of the command's 5, for
+    arrays that are all NumPy. Only when main() runs as the process's command (argv None) and Dask is not
+    yet imported, so an in-process caller (a test, a notebook) keeps its Dask."""
+    if "dask" not in sys.modules:
+        sys.modules["dask"] = None  # import dask now raises ImportError, which xarray takes as "not installed"
+
+
 def main(argv=None) -> int:
+    as_command = argv is None
     argv = list(sys.argv[1:] if argv is None else argv)
     try:
         args = parser().parse_args(argv)
         args.argv = argv
+        if as_command and args.fn is not cmd_sweep:
+            _without_dask()
         code = args.fn(args)
         sys.stdout.flush()  # here, not at exit, where a failure could only be ignored
         return code
