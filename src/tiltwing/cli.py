@@ -341,7 +341,7 @@ def _conclude(args, scenario, out: Path, nc: Path, sim, writer, monitor, guard, 
     if writer.rewrite_note:
         sys.stderr.write(f"tiltwing: note: {nc} is complete but was {writer.rewrite_note}; it opens more slowly\n")
     try:
-        return _after_run(args, scenario, out, nc, sim, monitor)
+        return _after_run(args, scenario, out, nc, sim, monitor, writer.dataset)
     except Exception as e:  # the results are complete; a bug in the CSV writer or the figures
         if _debug():
             raise
@@ -395,13 +395,15 @@ def _finalize(writer, sim, monitor, guard, complete: bool, reason: str, extra: d
         writer.close(complete=complete, reason=reason, attrs=attrs, records=kept)
 
 
-def _after_run(args, scenario, out: Path, nc: Path, sim, monitor) -> int:
-    import xarray as xr
-
+def _after_run(args, scenario, out: Path, nc: Path, sim, monitor, ds=None) -> int:
+    """CSV, figures, summary and criteria from ``ds``, the Dataset the file holds (read from it if None)."""
     from .plots import write_figures
     from .results import write_csv
 
-    ds = xr.load_dataset(nc, engine="h5netcdf")
+    if ds is None:
+        import xarray as xr
+
+        ds = xr.load_dataset(nc, engine="h5netcdf")
     files = [nc]
     if args.csv or scenario.output.csv:
         write_csv(ds, out / "results.csv")

@@ -274,6 +274,7 @@ class ResultsWriter:
         # only, which the exclusive create ("x") and the link check above ensure
         self._h5 = h5py.File(self.path, "w" if overwrite else "x", track_order=True, locking=False)
         self.rewrite_note = ""
+        self.dataset = None  #: after a close with records rewritten: the Dataset the file holds
         try:
             self._nc = h5netcdf.File(self._h5, "w")
             ds = build_dataset(Records.empty(layout))
@@ -388,6 +389,8 @@ class ResultsWriter:
             return
         ds = build_dataset(records, attrs=self.attrs)
         self.rewrite_note = rewrite_atomically(cf_encoded(ds), self.path)
+        if not self.rewrite_note:  # the file holds exactly ds: its readers (CSV, figures) need not open it again
+            self.dataset = ds
         if self.rewrite_note and self.failed and not faithful(self.path, ds):
             self.rewrite_note = salvage(ds, self.path)
 
