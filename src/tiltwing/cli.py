@@ -341,7 +341,7 @@ def _conclude(args, scenario, out: Path, nc: Path, sim, writer, monitor, guard, 
     if writer.rewrite_note:
         sys.stderr.write(f"tiltwing: note: {nc} is complete but was {writer.rewrite_note}; it opens more slowly\n")
     try:
-        return _after_run(args, scenario, out, nc, sim, monitor)
+        return _after_run(args, scenario, out, nc, sim, monitor, writer.dataset)
     except Exception as e:  # the results are complete; a bug in the CSV writer or the figures
         if _debug():
             raise
@@ -395,13 +395,15 @@ def _finalize(writer, sim, monitor, guard, complete: bool, reason: str, extra: d
         writer.close(complete=complete, reason=reason, attrs=attrs, records=kept)
 
 
-def _after_run(args, scenario, out: Path, nc: Path, sim, monitor) -> int:
-    import xarray as xr
-
+def _after_run(args, scenario, out: Path, nc: Path, sim, monitor, ds=None) -> int:
+    """CSV, figures, summary and criteria from ``ds``, the Dataset the file holds (read from it if None)."""
     from .plots import write_figures
     from .results import write_csv
 
-    ds = xr.load_dataset(nc, engine="h5netcdf")
+    if ds is None:
+        import xarray as xr
+
+        ds = xr.load_dataset(nc, engine="h5netcdf")
     files = [nc]
     if args.csv or scenario.output.csv:
         write_csv(ds, out / "results.csv")
@@ -650,11 +652,25 @@ def _silence_stdout() -> None:
         pass
 
 
+def _without_dask() -> None:
+    """Mark Dask as absent in a command's own process that makes no Dask arrays (every command but sweep).
+
+    xarray looks for Dask the first time it builds a Variable (its duck-array check imports dask.array) and
+    when it writes a file (the scheduler's write lock imports distributed): 1.5-2 s of the command's 5, for
+    arrays that are all NumPy. Only when main() runs as the process's command (argv None) and Dask is not
+    yet imported, so an in-process caller (a test, a notebook) keeps its Dask."""
+    if "dask" not in sys.modules:
+        sys.modules["dask"] = None  # import dask now raises ImportError, which xarray takes as "not installed"
+
+
 def main(argv=None) -> int:
+    as_command = argv is None
     argv = list(sys.argv[1:] if argv is None else argv)
     try:
         args = parser().parse_args(argv)
         args.argv = argv
+        if as_command and args.fn is not cmd_sweep:
+            _without_dask()
         code = args.fn(args)
         sys.stdout.flush()  # here, not at exit, where a failure could only be ignored
         return code
