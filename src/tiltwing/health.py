@@ -40,6 +40,9 @@ class Limits:
     """Thresholds of the health checks."""
 
     drift_rad: float = 1e-8  #: driving-constraint drift (tilt, azimuth, pitch of each blade from blade 0)
+    #: and, on the azimuth, this much of its value on top: the azimuth grows without bound (9000 rad after 75 s
+    #: at 120 rad/s) and its round-off with it (an ulp there is 1.8e-12 rad; measured drift 1e-8 rad then)
+    azimuth_drift_rel: float = 1e-11
     flap_margin_deg: float = 2.0  #: how far beyond a flap stop a blade may go
     ground_margin_m: float = 0.2  #: how far below its static position on the gear the fuselage may go
     warning_gap_s: float = 0.05  #: limit episodes closer than this (or than one output step) are reported as one
@@ -220,18 +223,19 @@ class Monitor:
                 return "record", float("nan"), "finite", f"non-finite value of {', '.join(what)}"
             checks.append((i, nonfinite))
         with np.errstate(invalid="ignore"):
+            psi_tol = lim.drift_rad + lim.azimuth_drift_rel * np.abs(g[:, D["psi_sched"]])
             drifts = [("tilt_drift", np.abs(q[:, ad.tilt] - g[:, D["delta_sched"]]), "wing tilt", lim.drift_rad),
-                      ("azimuth_drift", np.abs(q[:, ad.azimuth] - g[:, D["psi_sched"]]), "rotor azimuth",
-                       lim.drift_rad)]
+                      ("azimuth_drift", np.abs(q[:, ad.azimuth] - g[:, D["psi_sched"]]), "rotor azimuth", psi_tol)]
             cyclic = self.model.rotor.cyclic_omega > 0.0
             tol = max(lim.drift_rad, CYCLIC_TRACKING_RAD) if cyclic else lim.drift_rad
             drifts += pitch_drifts(ad, theta, q, sim.work.u, cyclic, tol)
             for name, a, what, tol in drifts:
                 i = first(a > tol)
                 if i is not None:
-                    checks.append((i, lambda i=i, a=a, name=name, what=what, tol=tol: (
-                        name, float(a[i]), f"{tol:g} rad",
-                        f"driving-constraint drift of the {what} = {a[i]:.3g} rad exceeds {tol:g} rad")))
+                    t_i = float(np.broadcast_to(tol, a.shape)[i])  # the azimuth's limit grows with it
+                    checks.append((i, lambda i=i, a=a, name=name, what=what, t_i=t_i: (
+                        name, float(a[i]), f"{t_i:g} rad",
+                        f"driving-constraint drift of the {what} = {a[i]:.3g} rad exceeds {t_i:g} rad")))
             p = self.model.structure
             for k in range(nb):
                 b = beta[:, k]

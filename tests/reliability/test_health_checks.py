@@ -149,3 +149,20 @@ def test_soft_flap_stop_fails_at_the_start():
 def test_custom_limits(ran):
     f = Monitor(ran.model, ran.layout, 0.01, limits=Limits(flap_margin_deg=0.001)).check(ran, 0, ran.n_rec, 0)
     assert f is not None and f.quantity.startswith("flap")  # the blades rest about 0.016 deg past the droop stop
+
+
+def test_azimuth_limit_grows_with_the_azimuth(ran):
+    """The azimuth's drift limit is drift_rad + azimuth_drift_rel |psi| (health.Limits): a long flight at high
+    rotor speed (9000 rad after 75 s at 120 rad/s) carries round-off of 1e-8 rad, which is not a drift. The same
+    2e-8 rad offset fails at record 40 (psi of a few rad: limit ~1e-8 rad) and passes where psi is 9000 rad."""
+    lim = Limits()
+    psi = ran.rec_diag[40, OUT.psi_sched]
+    assert lim.drift_rad + lim.azimuth_drift_rel * abs(psi) < 2e-8  # small azimuth: the absolute limit rules
+    f, _ = check(ran, lambda s: s.rec_y.__setitem__((40, Q("psi")), s.rec_diag[40, OUT.psi_sched] + 2e-8))
+    assert f is not None and f.quantity == "azimuth_drift"
+
+    def far(s):  # the same offset on an azimuth of 9000 rad, reference and state shifted together
+        s.rec_diag[40, OUT.psi_sched] += 9000.0
+        s.rec_y[40, Q("psi")] = s.rec_diag[40, OUT.psi_sched] + 2e-8
+    f, _ = check(ran, far)
+    assert f is None, f
