@@ -138,8 +138,10 @@ def exponential_weights(lam, h, ex, i):
 
 
 @njit(cache=True, _nrt=False, inline="always")  # one call level less in the hot loop
-def _rk4(m, w, y, a, b, a_break, b_break, nudge):
-    """One RK4 step of y in place over [a, b]; False if the new state is not finite.
+def _rk4(m, w, y, a, b, a_break, b_break, nudge, k1_ready):
+    """One RK4 step of y in place over [a, b]; False if the new state is not finite. ``k1_ready``: w.ydot and
+    w.decay already hold f(a, y) (the record at a, not a break, evaluated it), so the first stage is not
+    evaluated again.
 
     Classical RK4 for every state whose decay rate (w.decay, written by the section kernels) is 0; for the others
     (the sections' impulsive states, x' = lam x + N) the exponential RK4 of Cox and Matthews (2002, ETDRK4) with
@@ -159,7 +161,8 @@ def _rk4(m, w, y, a, b, a_break, b_break, nudge):
     h = b - a
     ta, tb = stage_times(a, b, a_break, b_break, nudge)
     L, ex = w.decay0, w.ex
-    rhs(m, w, ta, y)
+    if not k1_ready:
+        rhs(m, w, ta, y)
     for i in range(ny):
         L[i] = w.decay[i]
         if L[i] != 0.0:
@@ -243,7 +246,7 @@ def locate_switch(m, w, k, a, b, a_break, nudge, g_lo, g_hi, tol):
         return a
     for i in range(w.y0.shape[0]):
         w.ytrial[i] = w.y0[i]
-    _rk4(m, w, w.ytrial, a, a + 2.0 * nudge, a_break, True, nudge)
+    _rk4(m, w, w.ytrial, a, a + 2.0 * nudge, a_break, True, nudge, False)
     contact_functions(m, w.ytrial, w.evt)
     if (w.evt[k] > 0.0) != (g_lo > 0.0):
         return a
@@ -256,7 +259,7 @@ def locate_switch(m, w, k, a, b, a_break, nudge, g_lo, g_hi, tol):
             tau = 0.5 * (lo + hi)
         for i in range(w.y0.shape[0]):
             w.ytrial[i] = w.y0[i]
-        _rk4(m, w, w.ytrial, a, a + tau, a_break, True, nudge)
+        _rk4(m, w, w.ytrial, a, a + tau, a_break, True, nudge, False)
         contact_functions(m, w.ytrial, w.evt)
         g = w.evt[k]
         if (g > 0.0) == (g_lo > 0.0):
@@ -273,13 +276,14 @@ def locate_switch(m, w, k, a, b, a_break, nudge, g_lo, g_hi, tol):
 
 
 @njit(cache=True, _nrt=False, inline="always")
-def _segment(m, w, y, a, b, a_break, b_break, nudge, skip):
+def _segment(m, w, y, a, b, a_break, b_break, nudge, skip, k1_ready):
     """Step y over [a, b], or to the first contact switch inside it (plant.contact_functions, none but skip at
-    a): (end time, ok, the switch's function or -1). w.ev0 holds the functions at a; on return w.ev1 at the end."""
+    a): (end time, ok, the switch's function or -1). w.ev0 holds the functions at a; on return w.ev1 at the end.
+    k1_ready: w.ydot, w.decay hold f(a, y) (_rk4); the re-steps to a switch evaluate it again."""
     ny = y.shape[0]
     for i in range(ny):
         w.y0[i] = y[i]
-    ok = _rk4(m, w, y, a, b, a_break, b_break, nudge)
+    ok = _rk4(m, w, y, a, b, a_break, b_break, nudge, k1_ready)
     contact_functions(m, y, w.ev1)
     k = first_crossing(w.ev0, w.ev1, skip)
     r, k_end = b, -1
@@ -293,7 +297,7 @@ def _segment(m, w, y, a, b, a_break, b_break, nudge, skip):
         r, k_end = rk, k
         for i in range(ny):
             y[i] = w.y0[i]
-        ok = _rk4(m, w, y, a, r, a_break, True, nudge)
+        ok = _rk4(m, w, y, a, r, a_break, True, nudge, False)
         contact_functions(m, y, w.ev1)
         k = first_crossing(w.ev0, w.ev1, k)  # another switch earlier than this one
     return r, ok, k_end
@@ -316,16 +320,19 @@ def advance(m, w, y, h, n_steps, rec_every, step0, breaks, rec_t, rec_y, rec_dia
     for n in range(n_steps):
         t = (step0 + n) * h  # from the global step index: the same times whatever the chunking
         te = (step0 + n + 1) * h
+        k1_ready = False
         if (step0 + n) % rec_every == 0 and nrec < rec_t.shape[0]:
             _record(m, w, t, y, nrec, rec_t, rec_y, rec_diag, rec_sec)
             nrec += 1
+            k1_ready = not a_break  # the record's f(t, y) is the first stage's, unless it is nudged off a break
         a = t
         ok = True
         switches = 0
         while True:
             j0 = j
             b, b_break, j = next_segment(a, te, breaks, j)
-            r, ok_s, skip = _segment(m, w, y, a, b, a_break, b_break, nudge, skip)
+            r, ok_s, skip = _segment(m, w, y, a, b, a_break, b_break, nudge, skip, k1_ready)
+            k1_ready = False
             ok = ok_s and ok
             if skip >= 0:  # ended on a contact's switch: the rest of the segment next, the switch a break
                 b, b_break, j = r, True, j0
