@@ -91,11 +91,11 @@ CASES = [
      "9.0", ">= hover.end_s = 12 s"),
     ("end time beyond cruise", "s", {"solver.end_time_s": 40.0}, "solver.end_time_s", "40.0",
      "<= cruise.end_s = 30 s"),
-    ("output step < step", "s", {"solver.output_step_s": 0.0001}, "solver.output_step_s", "0.0001",
-     ">= step_s = 0.001 s"),
-    ("output step not a multiple", "s", {"solver.output_step_s": 0.0015}, "solver.output_step_s", "0.0015",
-     "an integer multiple of step_s = 0.001 s"),
-    ("step too big", "s", {"solver.step_s": 0.005}, "solver.step_s", "0.005", "<= 0.0025 s (MAX_STEP_S"),
+    ("output step < step", "s", {"solver.output_step_s": 0.001}, "solver.output_step_s", "0.001",
+     ">= step_s = 0.005 s"),
+    ("output step not a multiple", "s", {"solver.output_step_s": 0.0125}, "solver.output_step_s", "0.0125",
+     "an integer multiple of step_s = 0.005 s"),
+    ("step too big", "s", {"solver.step_s": 0.01}, "solver.step_s", "0.01", "<= 0.005 s (MAX_STEP_S"),
     ("step zero", "s", {"solver.step_s": 0.0}, "solver.step_s", "0.0", ">= 1e-06 s (MIN_STEP_S"),
     ("step below MIN_STEP_S", "s", {"solver.step_s": 1e-9}, "solver.step_s", "1e-09", ">= 1e-06 s (MIN_STEP_S"),
     ("negative speed", "s", {"cruise.speed_kt": -200.0}, "cruise.speed_kt", "-200.0", "> 0 kt"),
@@ -302,35 +302,36 @@ _LIGHT_BLADE = {"blade.mass_kg": 4.0, "rotor.stop_stiffness_N_m_per_rad": 3.0e6,
                 "rotor.lag_damper_N_m_s_per_rad": 250.0, "air.density_kg_m3": 10.0}
 
 # (id, scenario patch, aircraft patch, file reported, field path, value as shown, text naming the limit);
-# limits at 1 ms: I_beta = 307.3 kg m^2, I_zeta = 288.8 kg m^2, total mass 2000 kg
+# limits at the default 5 ms (k <= 2^2 m / h^2, c <= 2 m / h): I_beta = 307.3 kg m^2, I_zeta = 288.8 kg m^2,
+# total mass 2000 kg
 STABILITY = [
     ("flap stop stiffness", {}, {"rotor.stop_stiffness_N_m_per_rad": 1e9}, "plane.toml",
      "rotor.stop_stiffness_N_m_per_rad", "1000000000.0",
-     "<= 3.07e+08 N m/rad for solver.step_s = 0.001 s (flight.toml) (step x omega <= 1, omega = sqrt(k / I_beta)"),
+     "<= 4.92e+07 N m/rad for solver.step_s = 0.005 s (flight.toml) (step x omega <= 2, omega = sqrt(k / I_beta)"),
     ("flap stop damping", {}, {"rotor.stop_damping_N_m_s_per_rad": 1e6}, "plane.toml",
      "rotor.stop_damping_N_m_s_per_rad", "1000000.0",
-     "<= 3.07e+05 N m s/rad for solver.step_s = 0.001 s (flight.toml) (step x c / I_beta <= 1"),
+     "<= 1.23e+05 N m s/rad for solver.step_s = 0.005 s (flight.toml) (step x c / I_beta <= 2"),
     ("lag spring", {}, {"rotor.lag_spring_N_m_per_rad": 1e9}, "plane.toml", "rotor.lag_spring_N_m_per_rad",
-     "1000000000.0", "<= 2.89e+08 N m/rad for solver.step_s = 0.001 s (flight.toml) (step x omega <= 1"),
+     "1000000000.0", "<= 4.62e+07 N m/rad for solver.step_s = 0.005 s (flight.toml) (step x omega <= 2"),
     ("lag damper", {}, {"rotor.lag_damper_N_m_s_per_rad": 1e6}, "plane.toml", "rotor.lag_damper_N_m_s_per_rad",
-     "1000000.0", "<= 2.89e+05 N m s/rad for solver.step_s = 0.001 s (flight.toml) (step x c / I_zeta <= 1"),
+     "1000000.0", "<= 1.16e+05 N m s/rad for solver.step_s = 0.005 s (flight.toml) (step x c / I_zeta <= 2"),
     ("gear z stiffness", {}, {"landing_gear.stiffness_z_N_per_m": 5e9}, "plane.toml",
      "landing_gear.stiffness_z_N_per_m", "5000000000.0",
-     "<= 2e+09 N/m for solver.step_s = 0.001 s (flight.toml) (step x omega <= 1, omega = sqrt(k / m)"),
+     "<= 3.2e+08 N/m for solver.step_s = 0.005 s (flight.toml) (step x omega <= 2, omega = sqrt(k / m)"),
     ("gear z damping", {}, {"landing_gear.damping_z_N_s_per_m": 5e6}, "plane.toml",
-     "landing_gear.damping_z_N_s_per_m", "5000000.0", "<= 2e+06 N s/m for solver.step_s = 0.001 s"),
+     "landing_gear.damping_z_N_s_per_m", "5000000.0", "<= 8e+05 N s/m for solver.step_s = 0.005 s"),
     ("gear x stiffness", {}, {"landing_gear.stiffness_x_N_per_m": 5e9}, "plane.toml",
-     "landing_gear.stiffness_x_N_per_m", "5000000000.0", "<= 2e+09 N/m for solver.step_s = 0.001 s"),
+     "landing_gear.stiffness_x_N_per_m", "5000000000.0", "<= 3.2e+08 N/m for solver.step_s = 0.005 s"),
     ("gear x damping (property test)", {}, {"landing_gear.damping_x_N_s_per_m": 4e7}, "plane.toml",
      "landing_gear.damping_x_N_s_per_m", "40000000.0",
-     "<= 2e+06 N s/m for solver.step_s = 0.001 s (flight.toml) (step x c / m <= 1; m = 2000 kg, the total mass"),
-    ("limit scales with the step", {"solver.step_s": 0.002}, {"rotor.stop_stiffness_N_m_per_rad": 1e8},
-     "plane.toml", "rotor.stop_stiffness_N_m_per_rad", "100000000.0",
-     "<= 7.68e+07 N m/rad for solver.step_s = 0.002 s"),
+     "<= 8e+05 N s/m for solver.step_s = 0.005 s (flight.toml) (step x c / m <= 2; m = 2000 kg, the total mass"),
+    ("limit scales with the step", {"solver.step_s": 0.0025}, {"rotor.stop_stiffness_N_m_per_rad": 3e8},
+     "plane.toml", "rotor.stop_stiffness_N_m_per_rad", "300000000.0",
+     "<= 1.97e+08 N m/rad for solver.step_s = 0.0025 s"),
     ("blade mass 1.6 g (property test)", {}, {"blade.mass_kg": 0.0016}, "plane.toml",
-     "rotor.stop_stiffness_N_m_per_rad", "30000000.0", "for solver.step_s = 0.001 s (flight.toml) (step x omega"),
-    ("aerodynamic flap damping", {}, _LIGHT_BLADE, "flight.toml", "solver.step_s", "0.001",
-     "<= 0.000348 s for the aerodynamic flap damping of the blades"),
+     "rotor.stop_stiffness_N_m_per_rad", "30000000.0", "for solver.step_s = 0.005 s (flight.toml) (step x omega"),
+    ("aerodynamic flap damping", {}, _LIGHT_BLADE, "flight.toml", "solver.step_s", "0.005",
+     "<= 0.000696 s for the aerodynamic flap damping of the blades"),
 ]
 
 
@@ -351,18 +352,19 @@ def test_step_stability_checks(s_patch, a_patch, file, path, value, limit):
 
 
 def test_step_stability_margin_of_the_defaults():
-    """The reference aircraft passes with margin at the default step, and at MAX_STEP_S too."""
+    """The reference aircraft passes at the default step (MAX_STEP_S), its stiffest mode (the flap stop's
+    damper, h c / I_beta) 1.2 times inside the rule."""
     from tiltwing.config import MAX_STEP_S
     from tiltwing.config.loading import MAX_STEP_X_RATE, step_rates
 
     a = Aircraft()
     assert a.stop_frequency_rad_s == pytest.approx(312.0, abs=0.5)
     rates = step_rates(a, Scenario())
-    assert rates["rotor.stop_stiffness_N_m_per_rad"] == pytest.approx(0.312, abs=1e-3)
-    assert max(rates.values()) < 0.35 * MAX_STEP_X_RATE
-    s = scenario_from_dict({"solver": {"step_s": MAX_STEP_S}})
-    check_compatible(a, s)
-    assert max(step_rates(a, s).values()) < MAX_STEP_X_RATE
+    assert Scenario().solver.step_s == MAX_STEP_S
+    assert rates["rotor.stop_stiffness_N_m_per_rad"] == pytest.approx(312.0 * MAX_STEP_S, abs=3e-3)  # h omega
+    assert max(rates.values()) == pytest.approx(rates["rotor.stop_damping_N_m_s_per_rad"])
+    assert max(rates.values()) < MAX_STEP_X_RATE / 1.2
+    check_compatible(a, Scenario())
 
 
 def test_step_checks_skip_what_does_not_act():

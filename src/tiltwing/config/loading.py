@@ -29,10 +29,13 @@ PACKAGED_SCENARIOS = ("paper_flight", "round_trip", "xc142a_round_trip")
 MAX_TIP_MACH = 0.95
 
 #: largest step x rate accepted for a stiff structural mode: h omega of a spring (omega = sqrt(k / m_eff)) and
-#: h c / m_eff of a damper. Classical RK4 is stable up to h omega = 2.83 (undamped oscillator) and h c/m = 2.79
-#: (pure decay); 1 leaves room for the coupling with the aerodynamic, centrifugal and gyroscopic terms and still
-#: resolves the mode (6 steps a period). The reference aircraft at the default 1 ms step: 0.31 (flap stops).
-MAX_STEP_X_RATE = 1.0
+#: h c / m_eff of a damper. Classical RK4 is stable up to h omega = 2.83 (undamped oscillator), h c/m = 2.79
+#: (pure decay) and |lambda h| = 2.62 on the ray of the reference blade on its flap stop (lambda = -174 +- 271i
+#: 1/s, measured: docs/performance.md "The step"); 2 leaves a margin of 1.3 to the coupling with the
+#: aerodynamic, centrifugal and gyroscopic terms. Accuracy is not this rule's business: the convergence study
+#: of the mission outputs picks the step (the reference flight at 5 ms is within 0.007 ft of a 0.25 ms run).
+#: The reference aircraft at its 5 ms: 1.63 (flap stop damper); the XC-142A at its 2.5 ms: 1.56.
+MAX_STEP_X_RATE = 2.0
 
 
 

@@ -31,14 +31,15 @@ from ._common import (
 )
 from .phases import Phase, Segment, segments
 
-#: largest integrator step the model allows, s: 63 steps a revolution at 40 rad/s, and the largest divisor of the
-#: default output step (10 ms) at which the reference aircraft's flap stops pass check_compatible (h c_s / I_beta
-#: = 0.81). The impulsive unsteady-aerodynamic states (time constant about 1 ms) no longer limit it: the time loop
-#: integrates them exactly (exponential RK4, timeloop.py); the stiffest explicit mode is the flap stops' (RK4 limit
-#: 8.1 ms, docs/performance.md "The step").
-MAX_STEP_S = 2.5e-3
+#: largest integrator step the model allows, s: 31 steps a revolution at 40 rad/s, the default step (chosen by
+#: the convergence study of the mission outputs, docs/performance.md "The step") and the largest divisor of the
+#: default output step (10 ms) below the explicit modes' RK4 limits: the flap stops' 8.1 ms and the outer
+#: sections' circulatory state xi2's 9.0 ms (measured). The impulsive unsteady-aerodynamic states (time constant
+#: about 1 ms) do not limit it: the time loop integrates them exactly (exponential RK4, timeloop.py). The stiff
+#: springs and dampers of a given aircraft are bounded against the step by check_compatible (MAX_STEP_X_RATE).
+MAX_STEP_S = 5.0e-3
 
-#: shortest integrator step, s: 1000 x finer than the default, already 3e7 steps for the paper's 30 s flight
+#: shortest integrator step, s: 5000 x finer than the default, already 3e7 steps for the paper's 30 s flight
 #: (hours of wall time); much shorter steps lose the time's precision (t + h rounds to t) and overflow the step
 #: count (the property test found an OverflowError at 1.6e-28 s).
 MIN_STEP_S = 1.0e-6
@@ -56,9 +57,10 @@ SchedulePoint = Annotated[tuple[Float, Float], BeforeValidator(length_check(2, "
 class Solver(ConfigModel):
     """Time integration and recording."""
 
-    step_s: Float = F(0.001, "integrator step (RK4); 1 ms is 157 steps a revolution at 40 rad/s", "s",
-                      ge=MIN_STEP_S, le=MAX_STEP_S, why="MAX_STEP_S: 63 steps a revolution at 40 rad/s; the flap "
-                      "stops' stability (check_compatible)", why_min="MIN_STEP_S: 3e7 steps for a 30 s flight already; shorter steps lose "
+    step_s: Float = F(0.005, "integrator step (RK4); 5 ms is 31 steps a revolution at 40 rad/s, chosen by the "
+                      "convergence study (docs/performance.md)", "s",
+                      ge=MIN_STEP_S, le=MAX_STEP_S, why="MAX_STEP_S: below the RK4 limits of the flap stops "
+                      "(8.1 ms) and of the sections' circulatory states (9 ms)", why_min="MIN_STEP_S: 3e7 steps for a 30 s flight already; shorter steps lose "
                       "the precision of the time", check="stiff springs and dampers resolved (check_compatible)")
     output_step_s: Float = F(0.01, "recording interval; an integer multiple of step_s", "s", gt=0,
                              check=">= step_s, integer multiple of step_s, <= end_time_s")
