@@ -4,12 +4,12 @@
 
 1. The mission's outputs (altitude and forward speed at 12 s and 30 s, blade 0's collective and flap at 30 s,
    the peak flap) for steps of 10, 5, 2.5, 2, 1 and 0.5 ms against a 0.25 ms reference run, with the issue's
-   tolerances (0.1 ft, 0.01 kt, 0.05 deg of flap). Steps above the configuration's MAX_STEP_S (and the flap
-   stops' h c / I_beta <= 1 of check_compatible) are flown with those checks bypassed, to show where accuracy
-   and stability end; they are marked.
+   tolerances (0.1 ft, 0.01 kt, 0.05 deg of flap). Steps above the configuration's MAX_STEP_S (5 ms, the
+   default; and the stiff modes' h x rate <= 2 of check_compatible) are flown with those checks bypassed, to
+   show where accuracy and stability end; they are marked.
 2. The compiled loop of the 30 s flight (timeloop.run after the kernels are loaded: CPU time of the process,
-   one core), this checkout at 1 ms and at the candidate steps, against the baseline commit (benchmarks/
-   baseline_src.py) at its 1 ms, each in its own fresh process, runs alternating, median of --runs.
+   one core), this checkout at the default 5 ms and at 2.5 and 1 ms, against the baseline commit (benchmarks/
+   baseline_src.py) at its default 1 ms, each in its own fresh process, runs alternating, median of --runs.
 """
 
 import argparse
@@ -25,7 +25,8 @@ from baseline_src import BASELINE, extract
 ROOT = Path(__file__).resolve().parents[1]
 STEPS_MS = (10.0, 5.0, 2.5, 2.0, 1.0, 0.5)
 REFERENCE_MS = 0.25
-LOOP_STEPS_MS = (1.0, 2.5, 5.0)
+LOOP_STEPS_MS = (5.0, 2.5, 1.0)
+DEFAULT_MS = 5.0
 MARK = "<!-- bench_convergence -->"
 TOL = dict(altitude_30_ft=0.1, speed_30_kt=0.01, flap_30_deg=0.05)
 
@@ -120,7 +121,8 @@ def loop_table(times, baseline):
     lines.append(f"| baseline {baseline}, 1 ms | {base:.3f} | 1.00 | {30.0 / base:.0f} |")
     for h in LOOP_STEPS_MS:
         t = statistics.median(times[str(h)])
-        lines.append(f"| this checkout, {h:g} ms | {t:.3f} | {t / base:.2f} | {30.0 / t:.0f} |")
+        name = f"{h:g} ms (the default)" if h == DEFAULT_MS else f"{h:g} ms"
+        lines.append(f"| this checkout, {name} | {t:.3f} | {t / base:.2f} | {30.0 / t:.0f} |")
     return "\n".join(lines)
 
 

@@ -4,7 +4,11 @@ paper's flight (t = 20 s).
     .venv/bin/python benchmarks/bench_rhs.py
 
 Each stage of assembly.rhs (plant.py, flight_control.py) timed alone in a compiled loop on the same state,
-median of 7 batches of 20000; "whole" is rhs itself, so the sum of the stages shows the cost of the wiring.
+median of 7 batches of 20000 (CPU time of the process); "whole" is rhs itself, so the sum of the stages shows
+the cost of the wiring.
+The rotor stage is split into its parts (plant.one_rotor_loads), and one step of the time loop
+(timeloop.advance, 200 steps at the packaged step from the same state, no records, median of 15) is set beside
+4 evaluations, its RK4 stages: the rest is the loop's own work (exponential weights, contact functions, copies).
 """
 
 import time
@@ -16,9 +20,10 @@ from tiltwing.assembly import rhs
 from tiltwing.config import load_aircraft, load_scenario
 from tiltwing.flight_control import controller_output, controller_rates, references
 from tiltwing.plant import (
-    fuselage_stage, kinematics, plant_accelerations, plant_loads, rotor_loads, structure_stage, wing_stage,
+    apply_blade_loads, blade_air, disk_axes, fuselage_stage, hub_flow, kinematics, plant_accelerations, plant_loads,
+    rotor_loads, rotor_wrench, structure_stage, thrust_moments, wing_stage,
 )
-from tiltwing.timeloop import Simulation
+from tiltwing.timeloop import Simulation, advance
 
 
 @njit(cache=True, _nrt=False)
@@ -39,6 +44,33 @@ def _rotor(m, w, t, y, reps):
     xadot = w.ydot[a.aero:a.inflow]
     for _ in range(reps):
         rotor_loads(m, w, y, xadot)
+
+
+@njit(cache=True, _nrt=False)
+def _rotor_air(m, w, t, y, reps):
+    for _ in range(reps):
+        for r in range(len(m.addr.hubs)):
+            disk_axes(m, w, r)
+            blade_air(m, w, y, r)
+
+
+@njit(cache=True, _nrt=False)
+def _rotor_blade_elements(m, w, t, y, reps):
+    a = m.addr
+    xadot = w.ydot[a.aero:a.inflow]
+    for _ in range(reps):
+        for r in range(len(a.hubs)):
+            apply_blade_loads(m, w, y, xadot, r)
+
+
+@njit(cache=True, _nrt=False)
+def _rotor_hub(m, w, t, y, reps):
+    a = m.addr
+    for _ in range(reps):
+        for r in range(len(a.hubs)):
+            thrust_moments(m, w, r)
+            rotor_wrench(m, w, r, a.rotor_out)
+            hub_flow(m, w, r)
 
 
 @njit(cache=True, _nrt=False)
@@ -73,9 +105,22 @@ def median_us(loop, m, w, t, y, reps=20000, repeats=7):
     loop(m, w, t, y, 10)
     ts = []
     for _ in range(repeats):
-        t0 = time.perf_counter()
+        c0 = time.process_time()  # CPU time: the machine is shared
         loop(m, w, t, y, reps)
-        ts.append((time.perf_counter() - t0) / reps)
+        ts.append((time.process_time() - c0) / reps)
+    return float(np.median(ts)) * 1e6
+
+
+def loop_step_us(sim, y, steps=200, repeats=15):
+    """One step of the compiled time loop (us), from the state y at the simulation's step, no records."""
+    lay, empty = sim.layout, np.zeros(0)
+    rec = (empty, np.zeros((0, lay.n_y)), np.zeros((0, lay.n_diag)), np.zeros((0, lay.n_blades, lay.n_points, 8)))
+    ts = []
+    for _ in range(repeats):
+        yy = y.copy()
+        c0 = time.process_time()
+        advance(sim.model, sim.work, yy, sim.h, steps, steps + 1, sim.step, sim.breaks, *rec, 0)
+        ts.append((time.process_time() - c0) / steps)
     return float(np.median(ts)) * 1e6
 
 
@@ -86,10 +131,15 @@ def run():
     rhs(m, w, t, y)
     out = {name: median_us(loop, m, w, t, y) for name, loop in [
         ("rhs_whole_us", _whole), ("kinematics_us", _kinematics), ("rotor_blade_loads_us", _rotor),
+        ("rotor_disk_axes_and_air_us", _rotor_air), ("rotor_blade_elements_us", _rotor_blade_elements),
+        ("rotor_hub_moments_wrench_flow_us", _rotor_hub),
         ("wing_fuselage_structure_us", _airframe_structure), ("plant_loads_all_us", _plant_loads),
         ("references_and_controller_us", _controller), ("driven_solve_us", _solve)]}
     out["generalized_forces_and_inflow_us"] = (out["plant_loads_all_us"] - out["kinematics_us"]
                                                - out["rotor_blade_loads_us"] - out["wing_fuselage_structure_us"])
+    rhs(m, w, t, y)
+    out["loop_step_us"] = loop_step_us(sim, y)
+    out["loop_step_over_4_rhs"] = out["loop_step_us"] / (4.0 * out["rhs_whole_us"])
     return out
 
 

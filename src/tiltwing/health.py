@@ -48,6 +48,12 @@ class Limits:
     #: and, on the azimuth, this much of its value on top: the azimuth grows without bound (9000 rad after 75 s
     #: at 120 rad/s) and its round-off with it (an ulp there is 1.8e-12 rad; measured drift 1e-8 rad then)
     azimuth_drift_rel: float = 1e-11
+    #: and the azimuth's limit is multiplied by max(1, (h / drift_step_ref_s)^4) for a step h: the driven azimuth
+    #: is integrated open loop from its scheduled acceleration, so the truncation error of the steps around a
+    #: located switch (the blades leaving their droop stops at 2.49 s) stays in its speed for the rest of the
+    #: flight. Measured at 30 s of the paper's flight: 2.7e-10, 6.8e-9 and 1.9e-7 rad at 1, 2.5 and 5 ms (about
+    #: h^4; a speed error of 6.6e-9 rad/s at 5 ms); the limit there is 6e-6 to 1.4e-5 rad.
+    drift_step_ref_s: float = 1e-3
     flap_margin_deg: float = 2.0  #: how far beyond a flap stop a blade may go
     ground_margin_m: float = 0.2  #: how far below its static position on the gear the fuselage may go
     warning_gap_s: float = 0.05  #: limit episodes closer than this (or than one output step) are reported as one
@@ -240,11 +246,12 @@ class Monitor:
                 return "record", float("nan"), "finite", f"non-finite value of {', '.join(what)}"
             checks.append((i, nonfinite))
         with np.errstate(invalid="ignore"):
-            psi_tol = lim.drift_rad + lim.azimuth_drift_rel * np.abs(g[:, D["psi_sched"]])
+            step_factor = max(1.0, (sim.h / lim.drift_step_ref_s) ** 4)
+            psi_tol = (lim.drift_rad + lim.azimuth_drift_rel * np.abs(g[:, D["psi_sched"]])) * step_factor
             drifts = [("tilt_drift", np.abs(q[:, ad.tilt] - g[:, D["delta_sched"]]), "wing tilt", lim.drift_rad)]
             drifts += azimuth_drifts(ad, q, g[:, D["psi_sched"]], psi_tol)
             cyclic = self.model.rotor.cyclic_omega > 0.0
-            tol = max(lim.drift_rad, CYCLIC_TRACKING_RAD) if cyclic else lim.drift_rad
+            tol = max(lim.drift_rad, CYCLIC_TRACKING_RAD * step_factor) if cyclic else lim.drift_rad
             drifts += pitch_drifts(ad, theta, q, sim.work.u, cyclic, tol)
             for name, a, what, tol in drifts:
                 i = first(a > tol)
@@ -383,8 +390,9 @@ def preflight(aircraft, scenario, scenario_source: str = "<scenario>") -> None:
         raise ConfigError(problems, "run size")
 
 
-#: rad: how far a blade may stray from the swashplate's cyclic reference (the tracking law of
-#: plant.cyclic_pitch_drive integrates it with the RK4 step: measured 1e-8 rad at 3 deg of cyclic, 1 ms step)
+#: rad: how far a blade may stray from the swashplate's cyclic reference at a 1 ms step (the tracking law of
+#: plant.cyclic_pitch_drive integrates it with the RK4 step: measured 1e-8 rad at 3 deg of cyclic, 1 ms step;
+#: 3.8e-6 rad at 5 ms, about h^4, so it is scaled as the azimuth's limit, Limits.drift_step_ref_s)
 CYCLIC_TRACKING_RAD = 1e-6
 
 

@@ -17,7 +17,7 @@ from tiltwing.trim_report import hold, trim_dataset
 def whirl_tower_thrust(aircraft, collective_deg: float, seconds: float = 3.0) -> float:
     """Mean thrust over the last 4 revolutions of the whirl-tower rig (x, z, tilt clamped), rotor held at
     the spin-up speed, collective fixed by the rig's own hold law (the flight-control path, not trim's)."""
-    sc = scenario_from_dict({"solver": {"end_time_s": seconds, "output_step_s": 0.001},
+    sc = scenario_from_dict({"solver": {"end_time_s": seconds, "output_step_s": 0.001, "step_s": 0.001},  # as measured
                              "rig": {"mode": "whirl_tower", "rotor_speed": "held", "collective": "fixed",
                                      "fixed_collective_deg": collective_deg}})
     sim = Simulation(aircraft, sc)

@@ -20,6 +20,7 @@ from tiltwing.timeloop import run_records
 
 OMEGA = 40.0
 EDGEWISE = (-30.0, 0.0, 0.0)  # m/s: mu = 0.15, shaft vertical
+RIG_STEP_S = 1e-3  # s: the rigs sample at 2 ms and their tolerances were measured at this step (the default is 5 ms)
 TRIM_CYCLIC = (2.7067, -2.6978)  # deg: theta1c, theta1s that zero both hub moments at EDGEWISE, 8 deg collective
 #                                   (Newton on finite differences of this rig, 3 iterations; re-trimmed when the
 #                                   impulsive section states went to the exponential RK4 step: 2.7063, -2.6994
@@ -30,7 +31,8 @@ TRIM_CYCLIC = (2.7067, -2.6978)  # deg: theta1c, theta1s that zero both hub mome
 def tower(inflow="three_state", wind=(0.0, 0.0, 0.0), cyclic=(0.0, 0.0)):
     ac = aircraft_from_dict({"rotor": {"inflow": inflow}})
     sc = scenario_from_dict({
-        "solver": {"end_time_s": 3.0, "output_step_s": 0.002}, "spin_up": {"rotor_speed_rad_s": OMEGA},
+        "solver": {"end_time_s": 3.0, "output_step_s": 0.002, "step_s": RIG_STEP_S},
+        "spin_up": {"rotor_speed_rad_s": OMEGA},
         "rig": {"mode": "whirl_tower", "rotor_speed": "held", "collective": "fixed", "fixed_collective_deg": 8.0,
                 "wind_m_s": list(wind), "theta1c_deg": cyclic[0], "theta1s_deg": cyclic[1]}})
     rec = run_records(ac, sc)
@@ -96,7 +98,8 @@ def test_cyclic_from_python_in_external_mode():
 
     ac = aircraft_from_dict({})
     sc = scenario_from_dict({
-        "solver": {"end_time_s": 1.0, "output_step_s": 0.002}, "spin_up": {"rotor_speed_rad_s": OMEGA},
+        "solver": {"end_time_s": 1.0, "output_step_s": 0.002, "step_s": RIG_STEP_S},
+        "spin_up": {"rotor_speed_rad_s": OMEGA},
         "rig": {"mode": "whirl_tower", "rotor_speed": "held", "collective": "fixed", "fixed_collective_deg": 8.0}})
     sim = Simulation(ac, sc, collective="external")
     sim.set_input(collective=0.0, tilt=0.0, rotor=0.0, cyclic_c=math.radians(1.0), cyclic_s=math.radians(-1.5))

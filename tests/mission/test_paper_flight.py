@@ -41,7 +41,9 @@ def test_regression_anchor(flight):
 def test_spin_up_on_the_ground_and_lift_off_after_6_s(flight):
     ds = flight
     t = ds.time.values
-    assert at(ds, "rotor_speed", 5.0) == pytest.approx(40.0, abs=1e-9)
+    # the driven speed's truncation error from the steps around the blades' located departures from their droop
+    # stops (2.49 s), O(h^4): measured 6.6e-9 rad/s at the packaged 5 ms (1e-11 at 1 ms)
+    assert at(ds, "rotor_speed", 5.0) == pytest.approx(40.0, abs=2e-8)
     on_ground = t <= 6.0
     assert np.abs(ds.altitude.values[on_ground]).max() < 0.01  # m: the gear holds it through the spin-up
     lift_off = t[np.argmax(ds.altitude.values > 0.01)]
@@ -111,7 +113,8 @@ def test_no_nan_and_driving_constraints_hold(flight):
         if np.issubdtype(v.dtype, np.floating):
             assert np.isfinite(v.values).all(), name
     assert np.abs(ds.tilt_drift.values).max() < 1e-8
-    assert np.abs(ds.azimuth_drift.values).max() < 1e-8
+    # the speed error above integrated to 30 s: measured 1.9e-7 rad at 5 ms (the health check's limit grows as h^4)
+    assert np.abs(ds.azimuth_drift.values).max() < 6e-7
     assert np.abs(ds.pitch_drift.values).max() < 1e-8
 
 

@@ -11,8 +11,11 @@ from tiltwing.config import Scenario, load_aircraft, scenario_from_dict
 from tiltwing.timeloop import run_records
 
 OMEGA = 40.0  # rad/s, the paper's rotor speed
-STEP_S = Scenario().solver.step_s  # the project's default integrator step (1 ms at the time of writing)
+STEP_S = Scenario().solver.step_s  # the project's default integrator step (5 ms)
 OUTPUT_STEP_S = 2.0 * STEP_S  # s: record every second step
+#: the step of the rigs that sample the periodic response at 2 ms (their tolerances were measured at it:
+#: 157 steps a revolution at 40 rad/s); they set it explicitly, the default being coarser
+RIG_STEP_S = 1e-3
 
 
 @functools.lru_cache(maxsize=None)
@@ -51,5 +54,5 @@ def ground_scenario(end_time_s: float, **rig):
                                "rig": {"controller_enabled": False, **rig}})
 
 
-__all__ = ["OMEGA", "STEP_S", "OUTPUT_STEP_S", "hover_run", "last_revolutions", "zero_crossing_period",
+__all__ = ["OMEGA", "STEP_S", "OUTPUT_STEP_S", "RIG_STEP_S", "hover_run", "last_revolutions", "zero_crossing_period",
            "ground_scenario"]

@@ -18,7 +18,7 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq
 
-from model_runs import OMEGA, last_revolutions
+from model_runs import OMEGA, RIG_STEP_S, last_revolutions
 from tiltwing.aero.airfoil import airfoil_model, lift_slope, load_airfoil
 from tiltwing.aero.bl_constants import COL_CD0
 from tiltwing.aero.blade_element import gauss_points
@@ -38,7 +38,7 @@ def half_lift_table(path):
 
 
 def whirl_thrust(ac, theta_deg: float) -> float:
-    sc = scenario_from_dict({"solver": {"end_time_s": 3.0, "output_step_s": 0.002},
+    sc = scenario_from_dict({"solver": {"end_time_s": 3.0, "output_step_s": 0.002, "step_s": RIG_STEP_S},
                              "spin_up": {"rotor_speed_rad_s": OMEGA},
                              "rig": {"mode": "whirl_tower", "rotor_speed": "held", "collective": "fixed",
                                      "fixed_collective_deg": float(theta_deg)}})

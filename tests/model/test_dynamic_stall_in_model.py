@@ -14,7 +14,7 @@ import tomllib
 import numpy as np
 import pytest
 
-from model_runs import OMEGA, last_revolutions
+from model_runs import OMEGA, RIG_STEP_S, last_revolutions
 from tiltwing.config import aircraft_from_dict, dump_toml, load_aircraft, scenario_from_dict
 from tiltwing.layout import OUT
 from tiltwing.timeloop import run_records
@@ -27,7 +27,7 @@ def _aircraft(dynamic_stall):
 
 
 def _whirl(ac, theta_deg):
-    sc = scenario_from_dict({"solver": {"end_time_s": 3.0, "output_step_s": 0.002},
+    sc = scenario_from_dict({"solver": {"end_time_s": 3.0, "output_step_s": 0.002, "step_s": RIG_STEP_S},
                              "spin_up": {"rotor_speed_rad_s": OMEGA},
                              "rig": {"mode": "whirl_tower", "rotor_speed": "held", "collective": "fixed",
                                      "fixed_collective_deg": float(theta_deg)}})

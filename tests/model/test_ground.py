@@ -78,7 +78,9 @@ def test_spin_up_lag_bounded_and_aircraft_stays_on_the_ground(aircraft, spin_up)
     rec = spin_up
     t = rec.t
     assert rec.meta["status"] == 0
-    assert rec.qdot("psi")[-1] == pytest.approx(40.0, rel=1e-12)
+    # the driven speed's truncation error through the blades' located departures from the droop stops, O(h^4):
+    # measured 1.6e-10 of 40 rad/s at the default 5 ms (round-off at 1 ms)
+    assert rec.qdot("psi")[-1] == pytest.approx(40.0, rel=5e-10)
     zeta = np.degrees(rec.q("zeta"))
     during = (t >= 1.0) & (t < 6.0)
     assert np.max(np.abs(zeta[during])) < LAG_BOUND_DEG  # measured 5.9 deg at 2.8 s (Omega = 15.7 rad/s)

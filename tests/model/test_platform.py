@@ -17,7 +17,9 @@ from tiltwing.timeloop import Simulation, run_records
 
 @pytest.fixture(scope="module")
 def both_orders():
-    ac, sc = load_aircraft(), load_scenario()
+    # at 1 ms: the contact switches are located to 1e-3 nudge (timeloop.ROOT_TOL), which grows as h^3, and the
+    # two orders' round-off moves them within it (at 5 ms the flap rates then differ by 2.4e-10 rad/s)
+    ac, sc = load_aircraft(), scenario_from_dict({"solver": {"step_s": 1e-3}})
     return run_records(ac, sc), run_records(ac, sc, order="by_joint")
 
 

@@ -12,7 +12,7 @@ import math
 import numpy as np
 import pytest
 
-from model_runs import OMEGA, hover_run, last_revolutions
+from model_runs import OMEGA, RIG_STEP_S, hover_run, last_revolutions
 from tiltwing.config import scenario_from_dict
 from tiltwing.layout import OUT
 from tiltwing.model import HOLD_OMEGA
@@ -20,7 +20,7 @@ from tiltwing.timeloop import run_records
 
 
 def whirl(end_time_s=3.0, **rig):
-    return scenario_from_dict({"solver": {"end_time_s": end_time_s, "output_step_s": 0.002},
+    return scenario_from_dict({"solver": {"end_time_s": end_time_s, "output_step_s": 0.002, "step_s": RIG_STEP_S},
                                "spin_up": {"rotor_speed_rad_s": OMEGA},
                                "rig": {"mode": "whirl_tower", "rotor_speed": "held", **rig}})
 

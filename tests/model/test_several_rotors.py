@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from model_runs import OMEGA, last_revolutions
+from model_runs import OMEGA, RIG_STEP_S, last_revolutions
 from tiltwing.config import ConfigError, aircraft_from_dict, load_aircraft, scenario_from_dict
 from tiltwing.layout import OUT, ROTOR_OUTPUTS
 from tiltwing.multibody.tiltwing_tree import rotor_name
@@ -27,7 +27,7 @@ def aircraft(*rotors, span_m=24.0):
 def hover(ac, end_time_s=2.0):
     """Whirl tower, rotors held at 40 rad/s, collective 8 deg fixed."""
     sc = scenario_from_dict({
-        "solver": {"end_time_s": end_time_s, "output_step_s": 0.002},
+        "solver": {"end_time_s": end_time_s, "output_step_s": 0.002, "step_s": RIG_STEP_S},
         "spin_up": {"rotor_speed_rad_s": OMEGA},
         "rig": {"mode": "whirl_tower", "rotor_speed": "held", "collective": "fixed", "fixed_collective_deg": 8.0},
     })
@@ -216,7 +216,7 @@ def test_counter_rotating_pair_in_edgewise_flow_with_three_state_inflow():
                              "rotors": [{"station_m": STATION, "rotation": "ccw"},
                                         {"station_m": -STATION, "rotation": "cw"}]})
     sc = scenario_from_dict({
-        "solver": {"end_time_s": 2.0, "output_step_s": 0.002},
+        "solver": {"end_time_s": 2.0, "output_step_s": 0.002, "step_s": RIG_STEP_S},
         "spin_up": {"rotor_speed_rad_s": OMEGA},
         "rig": {"mode": "whirl_tower", "rotor_speed": "held", "collective": "fixed", "fixed_collective_deg": 8.0,
                 "wind_m_s": [10.0, 0.0, 0.0]},

@@ -14,7 +14,7 @@ import math
 import numpy as np
 import pytest
 
-from model_runs import last_revolutions
+from model_runs import RIG_STEP_S, last_revolutions
 from tiltwing.aero.airfoil import load_airfoil
 from tiltwing.config import aircraft_from_dict, scenario_from_dict
 from tiltwing.inflow.pitt_peters import momentum_v0
@@ -27,7 +27,8 @@ OMEGA = 40.0
 def tower(wind, station=0.0, collective=8.0, end=3.0):
     ac = aircraft_from_dict({"wing": {"slipstream": True, "rotor_station_m": station}})
     sc = scenario_from_dict({
-        "solver": {"end_time_s": end, "output_step_s": 0.002}, "spin_up": {"rotor_speed_rad_s": OMEGA},
+        "solver": {"end_time_s": end, "output_step_s": 0.002, "step_s": RIG_STEP_S},
+        "spin_up": {"rotor_speed_rad_s": OMEGA},
         "rig": {"mode": "whirl_tower", "rotor_speed": "held", "collective": "fixed",
                 "fixed_collective_deg": collective, "wind_m_s": list(wind)}})
     rec = run_records(ac, sc)

@@ -41,9 +41,9 @@ CASES = [
     ("TOML syntax error", "a", "[rotor\nradius_m = 5.0\n", ["line 1", "TOML syntax error"]),
     ("broken airfoil table", "csv", "[rotor]\nairfoil = \"bad.csv\"\n", ["rotor.airfoil", "bad.csv", "line 4"]),
     # --- scenario
-    ("step above MAX_STEP_S", "s", "[solver]\nstep_s = 0.01\n", ["solver.step_s", "0.01", "<= 0.0025 s"]),
-    ("output step not a multiple", "s", "[solver]\noutput_step_s = 0.0015\n",
-     ["solver.output_step_s", "0.0015", "an integer multiple of step_s"]),
+    ("step above MAX_STEP_S", "s", "[solver]\nstep_s = 0.01\n", ["solver.step_s", "0.01", "<= 0.005 s"]),
+    ("output step not a multiple", "s", "[solver]\noutput_step_s = 0.0125\n",
+     ["solver.output_step_s", "0.0125", "an integer multiple of step_s"]),
     ("end after the cruise", "s", "[solver]\nend_time_s = 40.0\n", ["solver.end_time_s", "40.0",
                                                                    "<= cruise.end_s = 30 s"]),
     ("phases overlapping", "s", "[climb]\nstart_s = 4.0\n", ["climb.start_s", "4.0", ">= spin_up.end_s = 5 s"]),

@@ -21,8 +21,8 @@ def _scenario(**solver):
 
 @pytest.fixture(scope="module")
 def ran():
-    """The paper's flight, first simulated second (100 records)."""
-    sc = _scenario(end_time_s=1.0)
+    """The paper's flight, first simulated second (100 records), at 1 ms: the drift limits' reference step."""
+    sc = _scenario(end_time_s=1.0, step_s=1e-3)
     sim = Simulation(load_aircraft(), sc)
     assert run(sim) is None
     return sim
@@ -168,13 +168,24 @@ def test_azimuth_limit_grows_with_the_azimuth(ran):
     assert f is None, f
 
 
+def test_azimuth_limit_grows_as_the_step_to_the_fourth():
+    """At the default 5 ms the azimuth's limit is (5 ms / 1 ms)^4 = 625 times the 1 ms one (Limits.
+    drift_step_ref_s): the driven azimuth's own truncation error, 1.9e-7 rad at 30 s of the paper's flight at
+    5 ms (700 times the 1 ms one), passes; an offset of 1e-5 rad fails, against 6.25e-6 rad before the spin-up."""
+    sim = Simulation(load_aircraft(), _scenario(end_time_s=1.0))
+    assert sim.h == 5e-3 and run(sim) is None
+    assert check(sim, lambda s: s.rec_y.__setitem__((40, Q("psi")), s.rec_diag[40, OUT.psi_sched] + 1.9e-7))[0] is None
+    f, _ = check(sim, lambda s: s.rec_y.__setitem__((40, Q("psi")), s.rec_diag[40, OUT.psi_sched] + 1e-5))
+    assert f is not None and f.quantity == "azimuth_drift" and "exceeds 6.25e-06 rad" in f.detail, f
+
+
 def test_every_rotors_azimuth_is_checked():
     """Four rotors geared to one azimuth schedule: a drift of the last rotor's azimuth alone (2e-8 rad, twice the
     limit at small azimuth) fails, named by its rotor; the same records untouched pass."""
     from importlib.resources import files
 
     ac = load_aircraft(files("tiltwing") / "data" / "xc142a_aircraft.toml")
-    sim = Simulation(ac, _scenario(end_time_s=0.2))
+    sim = Simulation(ac, _scenario(end_time_s=0.2, step_s=1e-3))
     assert run(sim) is None
     last = int(sim.layout.addr.azimuths[-1])
     assert check(sim, lambda s: None)[0] is None

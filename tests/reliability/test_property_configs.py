@@ -40,9 +40,9 @@ def test_defaults_accepted_and_finite():
 # stability limit, or overflow). (id, aircraft field, value, field reported, text of the limit)
 GAPS = [
     ("gear x damping 1000x", ("landing_gear", "damping_x_N_s_per_m"), 4.0e7, "landing_gear.damping_x_N_s_per_m",
-     "<= 2e+06 N s/m for solver.step_s = 0.001 s"),
+     "<= 8e+05 N s/m for solver.step_s = 0.005 s"),
     ("blade mass 1.6 g", ("blade", "mass_kg"), 0.0016, "rotor.stop_stiffness_N_m_per_rad",
-     "for solver.step_s = 0.001 s"),
+     "for solver.step_s = 0.005 s"),
     ("wind 1e300 m/s", ("air", "wind_m_s"), [0.0, 1e300, 0.0], "air.wind_m_s[1]", "<= 150 m/s"),
     ("gravity 6.7e7 m/s^2", ("air", "gravity_m_s2"), 6.7e7, "air.gravity_m_s2", "<= 100 m/s^2"),
     ("wing mass 1e300 kg", ("wing", "mass_kg"), 1e300, "wing.mass_kg", "<= 100000 kg"),
@@ -96,5 +96,5 @@ def test_former_gap_through_the_cli(tmp_path, run_main):
     assert rc == 2 and "Traceback" not in err, err
     assert str(a) in err and str(s) in err
     line = next(ln for ln in err.splitlines() if "landing_gear.damping_x_N_s_per_m" in ln)
-    assert "40000000.0" in line and "<= 2e+06 N s/m for solver.step_s = 0.001 s" in line
+    assert "40000000.0" in line and "<= 8e+05 N s/m for solver.step_s = 0.005 s" in line
     assert not (tmp_path / "o" / "results.nc").exists()
