@@ -44,13 +44,19 @@ SWITCHES_PER_CONTACT = 4
 STATUS_TEXT = {STATUS_OK: "ok", STATUS_NONFINITE: "non-finite state", STATUS_CHATTER: "contact chattering"}
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def _record(m, w, t, y, i, rec_t, rec_y, rec_diag, rec_sec):
     rhs(m, w, t, y)
     rec_t[i] = t
-    rec_y[i, :] = y
-    rec_diag[i, :] = w.diag
-    rec_sec[i] = w.blade_loads.sec
+    for k in range(y.shape[0]):  # element loops: a slice assignment may allocate (overlap check), and no NRT here
+        rec_y[i, k] = y[k]
+    for k in range(w.diag.shape[0]):
+        rec_diag[i, k] = w.diag[k]
+    sec = w.blade_loads.sec
+    for b in range(sec.shape[0]):
+        for p in range(sec.shape[1]):
+            for c in range(sec.shape[2]):
+                rec_sec[i, b, p, c] = sec[b, p, c]
 
 
 #: two instants closer than this (s) are one (a break computed as 6.0 against the grid time 6000 x 1 ms)
@@ -303,7 +309,7 @@ def _segment(m, w, y, a, b, a_break, b_break, nudge, skip, k1_ready):
     return r, ok, k_end
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)  # no reference counting of the model's and work block's arrays at every stage call
 def advance(m, w, y, h, n_steps, rec_every, step0, breaks, rec_t, rec_y, rec_diag, rec_sec, rec0):
     """Advance y in place by n_steps RK4 steps from step step0 (time step0 h); record at the global steps that
     are multiples of rec_every. A step containing break times (sorted, s; breaks.py) is split at each, so no
