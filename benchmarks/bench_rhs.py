@@ -8,7 +8,8 @@ median of 7 batches of 20000 (CPU time of the process); "whole" is rhs itself, s
 the cost of the wiring.
 The rotor stage is split into its parts (plant.one_rotor_loads), and one step of the time loop
 (timeloop.advance, 200 steps at the packaged step from the same state, no records, median of 15) is set beside
-4 evaluations, its RK4 stages: the rest is the loop's own work (exponential weights, contact functions, copies).
+4 evaluations, its RK4 stages, with one RK4 step (timeloop._rk4) repeated at the same state, the exponential
+weights of a step and the contact functions alone: the rest is the loop's own work.
 """
 
 import time
@@ -20,10 +21,10 @@ from tiltwing.assembly import rhs
 from tiltwing.config import load_aircraft, load_scenario
 from tiltwing.flight_control import controller_output, controller_rates, references
 from tiltwing.plant import (
-    apply_blade_loads, blade_air, disk_axes, fuselage_stage, hub_flow, kinematics, plant_accelerations, plant_loads,
-    rotor_loads, rotor_wrench, structure_stage, thrust_moments, wing_stage,
+    apply_blade_loads, blade_air, contact_functions, disk_axes, fuselage_stage, hub_flow, kinematics,
+    plant_accelerations, plant_loads, rotor_loads, rotor_wrench, structure_stage, thrust_moments, wing_stage,
 )
-from tiltwing.timeloop import Simulation, advance
+from tiltwing.timeloop import Simulation, _rk4, advance, break_nudge, exponential_weights
 
 
 @njit(cache=True, _nrt=False)
@@ -101,12 +102,35 @@ def _solve(m, w, t, y, reps):
         plant_accelerations(m, w, y, w.u)
 
 
-def median_us(loop, m, w, t, y, reps=20000, repeats=7):
-    loop(m, w, t, y, 10)
+@njit(cache=True, _nrt=False)
+def _rk4_step(m, w, t, y, reps, h):
+    nudge = break_nudge(h)
+    for _ in range(reps):
+        for i in range(y.shape[0]):
+            w.ytrial[i] = y[i]
+        _rk4(m, w, w.ytrial, t, t + h, False, False, nudge, False)
+
+
+@njit(cache=True, _nrt=False)
+def _weights(m, w, t, y, reps, h):
+    for _ in range(reps):
+        for i in range(y.shape[0]):
+            if w.decay[i] != 0.0:
+                exponential_weights(w.decay[i], h, w.ex, i)
+
+
+@njit(cache=True, _nrt=False)
+def _contacts(m, w, t, y, reps):
+    for _ in range(reps):
+        contact_functions(m, y, w.ev1)
+
+
+def median_us(loop, m, w, t, y, reps=20000, repeats=7, extra=()):
+    loop(m, w, t, y, 10, *extra)
     ts = []
     for _ in range(repeats):
         c0 = time.process_time()  # CPU time: the machine is shared
-        loop(m, w, t, y, reps)
+        loop(m, w, t, y, reps, *extra)
         ts.append((time.process_time() - c0) / reps)
     return float(np.median(ts)) * 1e6
 
@@ -137,8 +161,13 @@ def run():
         ("references_and_controller_us", _controller), ("driven_solve_us", _solve)]}
     out["generalized_forces_and_inflow_us"] = (out["plant_loads_all_us"] - out["kinematics_us"]
                                                - out["rotor_blade_loads_us"] - out["wing_fuselage_structure_us"])
+    out["contact_functions_us"] = median_us(_contacts, m, w, t, y)
+    rhs(m, w, t, y)
+    out["exponential_weights_per_step_us"] = median_us(_weights, m, w, t, y, extra=(sim.h,))
+    out["rk4_step_at_this_state_us"] = median_us(_rk4_step, m, w, t, y, reps=2000, extra=(sim.h,))
     rhs(m, w, t, y)
     out["loop_step_us"] = loop_step_us(sim, y)
+    out["rk4_step_over_4_rhs"] = out["rk4_step_at_this_state_us"] / (4.0 * out["rhs_whole_us"])
     out["loop_step_over_4_rhs"] = out["loop_step_us"] / (4.0 * out["rhs_whole_us"])
     return out
 
