@@ -21,9 +21,10 @@ step_s = 0.0005
 """
 
 #: an injected numerical failure (docs/reliability.md): a flap stop far past the explicit step's stability limit
-#: (h omega = 5.7, h c / I_beta = 325) with the up stop at 5 deg; the rotor is held at speed from t = 0 (no
-#: spin-up on the droop stop), so the blades meet the up stop when the collective rises in the climb and the
-#: explicit step diverges there. config refuses it (check_compatible), so it is flown with that check disabled
+#: (h omega = 5.7, h c / I_beta = 325 at the 1 ms step it sets) with the up stop at 5 deg; the rotor is held at
+#: speed from t = 0 (no spin-up on the droop stop), so the blades meet the up stop when the collective rises in
+#: the climb and the explicit step diverges there (to a non-finite state; at the default 5 ms the flap runs past
+#: the droop stop first). config refuses it (check_compatible), so it is flown with that check disabled
 #: (UNCHECKED, cli_unchecked, unchecked_steps).
 FAILING_AIRCRAFT = """
 [rotor]
@@ -32,6 +33,9 @@ stop_stiffness_N_m_per_rad = 1.0e10
 stop_damping_N_m_s_per_rad = 1.0e8
 """
 FAILING_SCENARIO = """
+[solver]
+step_s = 0.001
+
 [rig]
 rotor_speed = "held"
 """
