@@ -84,7 +84,8 @@ def test_beyond_blend_is_exactly_the_static_table(alpha_deg, table, kernel_args)
     assert (FN, FC, M) == pytest.approx((q * CN, q * CC, q * 0.4 * CM), rel=1e-12, abs=1e-12)
 
 
-def test_blend_weight_is_c1():
+def test_blend_defaults_and_fade_ramp():
+    # the blend's C3 weight is checked in test_aero_section_smoothness.py; the low-speed fade keeps the C1 ramp
     lo, hi = DEFAULT_BLEND_LO, DEFAULT_BLEND_HI
     assert (lo, hi) == pytest.approx((22 * D, 32 * D))
     eps = 1e-7
@@ -141,8 +142,8 @@ def test_full_circle_sweep_is_continuous_and_bounded():
         assert np.max(np.abs(y)) <= bound, name
         assert np.max(np.abs(np.diff(y))) <= 0.025, name
     # |xi_j| <= max |a_in| / (b_j beta^2): at 50 m/s (M = 0.147) b1 = 0.092 between the rows M = 0 (Jones,
-    # 0.0455) and 0.3 (Beddoes, 0.14), |a_in| <= blend_hi: 6.07 (measured 6.069)
-    assert np.all(np.isfinite(h.states)) and np.max(np.abs(h.states[:, :2])) < 6.1
+    # 0.0455) and 0.3 (Beddoes, 0.14), |a_in| <= 34.82 deg (its peak, section.py item 1): 6.77 (measured 6.695)
+    assert np.all(np.isfinite(h.states)) and np.max(np.abs(h.states[:, :2])) < 6.77
     # the sweep passes through reverse flow: there the loads are the table's
     rev = np.abs(h.alpha) > 150 * D
     assert rev.sum() > 1000

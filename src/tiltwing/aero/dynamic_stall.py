@@ -15,7 +15,8 @@ all 0 for attached flow at rest, so a zero initial state is a valid one):
 
     C_N^P = C_N^C + C_N^I     the attached (potential) normal force: circulatory + impulsive (section.py)
     alpha_f = x5 / C_Na       the angle that the lagged pressure corresponds to (from the zero-lift angle)
-    f' = f(|alpha_f|)         Kirchhoff separation point, exponential fit (alpha1, S1, S2); while the flow
+    f' = f(|alpha_f|)         Kirchhoff separation point, exponential fit (alpha1, S1, S2; its break at alpha1
+                              rounded C3 over about 1 deg, section.py item 4); while the flow
                               reattaches (f(|alpha_f|) > f'') while |alpha_E| falls,
                               f' = max(f(|alpha_f|; alpha1 - dalpha1), f''): the break angle lowered by dalpha1
                               (Leishman & Beddoes 1989), so the reattachment starts later on the way down; at a
@@ -52,7 +53,7 @@ import math
 import numba
 
 __all__ = ["kirchhoff_separation_point", "separated_flow", "separated_flow_decay_rates", "N_SEPARATED_STATES",
-           "VORTEX_CP_TRAVEL"]
+           "VORTEX_CP_TRAVEL", "KIRCHHOFF_ROUNDING"]
 
 N_SEPARATED_STATES = 4
 """x5..x8 of the module docstring, after section.py's four attached-flow states."""
@@ -60,16 +61,39 @@ VORTEX_CP_TRAVEL = 0.20
 """Fraction of chord the vortex centre of pressure travels aft of c/4, times 2 (Leishman & Beddoes 1989)."""
 UNLOADING_RATE = 1e-6
 """rad per semichord: |alpha_E| falls faster than this for the reattachment offset dalpha1 (not round-off)."""
+KIRCHHOFF_ROUNDING = math.radians(1.0)
+"""rad: the nominal half-width in alpha of the C3 rounding of the Kirchhoff break at alpha1 (section.py item 4: a
+kink there would cost the RK4 step its order at every crossing)."""
 _F_MIN = 1e-3
 """Floor on f'' for sqrt and its inverse (the Kirchhoff fit's own floor is 0.04)."""
 
 
 @numba.njit(cache=True, _nrt=False)
 def kirchhoff_separation_point(a_abs, alpha1, S1, S2):
-    """Separation point f(|alpha|) of theory.md 3.4 (Leishman & Beddoes 1989 exponential fit)."""
-    if a_abs <= alpha1:
-        return 1.0 - 0.3 * math.exp((a_abs - alpha1) / S1)
-    return 0.04 + 0.66 * math.exp((alpha1 - a_abs) / S2)
+    """Separation point f(|alpha|) of theory.md 3.4 (Leishman & Beddoes 1989 exponential fit), its break at
+    alpha1 rounded C3 (section.py, item 4): with g = |alpha| - alpha1, f1 = 1 - 0.3 e^(g/S1), f2 = 0.04 +
+    0.66 e^(-g/S2) and d = f1 - f2, where |d| < w and g < g_m the smooth minimum (f1 + f2)/2 - w P(d/w),
+    P(x) = (5 + 15 x^2 - 5 x^4 + x^6)/32 (= |x|/2 with three derivatives at |x| = 1); elsewhere the published
+    branches.  g_m = ln(r)/(1/S1 + 1/S2), r = 0.66 S1/(0.3 S2), is where d peaks (d_max) on g > 0, and
+    w = min(KIRCHHOFF_ROUNDING (0.66/S2 - 0.3/S1), 0.75 d_max): the slope jump times the half-width, kept below
+    d_max so that the rounding ends before f1 turns back toward f2.  No rounding when r <= 1 (no such break)."""
+    g = a_abs - alpha1
+    r = 0.66 * S1 / (0.3 * S2)
+    if r > 1.0 and g > -(S1 + S2):
+        g_m = math.log(r) / (1.0 / S1 + 1.0 / S2)
+        if g < g_m:
+            f1 = 1.0 - 0.3 * math.exp(g / S1)
+            f2 = 0.04 + 0.66 * math.exp(-g / S2)
+            d_max = 0.96 - 0.3 * math.exp(g_m / S1) - 0.66 * math.exp(-g_m / S2)
+            w = min(KIRCHHOFF_ROUNDING * (0.66 / S2 - 0.3 / S1), 0.75 * d_max)
+            x = (f1 - f2) / w
+            if abs(x) < 1.0:
+                x2 = x * x
+                return 0.5 * (f1 + f2) - w * (5.0 + x2 * (15.0 + x2 * (-5.0 + x2))) * (1.0 / 32.0)
+            return f1 if g <= 0.0 else f2
+    if g <= 0.0:
+        return 1.0 - 0.3 * math.exp(g / S1)
+    return 0.04 + 0.66 * math.exp(-g / S2)
 
 
 @numba.njit(cache=True, _nrt=False)

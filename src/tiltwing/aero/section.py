@@ -9,12 +9,16 @@ M = min(V/a, 0.95), beta^2 = 1 - M^2.  Outputs per unit span, about the quarter 
 F_C (N/m, along +c, toward the leading edge), M (N m/m, about +e1, nose-up).
 
 1. Input seen by the linear model [ours] (docs/theory.md 3.5: the linear model sees an attached-range angle)
-    |alpha| <= blend_hi:          a_in = alpha,                         tau = 1
-    blend_hi < |alpha| < pi/2:    a_in = sign(alpha) blend_hi tau,      tau = (pi/2 - |alpha|)/(pi/2 - blend_hi)
-    |alpha| >= pi/2 (reverse):    a_in = 0,                             tau = 0
-    r_in = tau * pitch_rate.
-   Continuous over the whole circle (no jump at +-pi); outside |alpha| <= blend_hi the unsteady model has zero
-   weight (item 5), so a_in only shapes the memory with which a section re-enters the attached range.
+    |alpha| <= blend_hi:          a_in = alpha,                                            tau = 1
+    blend_hi < |alpha| < pi/2:    a_in = sign(alpha) [(1 - S(u)) |alpha| + S(u) blend_hi] tau,
+                                  u = (|alpha| - blend_hi)/SATURATION_WIDTH (10 deg),
+                                  tau = 1 - S((|alpha| - blend_hi)/(pi/2 - blend_hi))
+    |alpha| >= pi/2 (reverse):    a_in = 0,                                                tau = 0
+    r_in = tau * pitch_rate,  S(t) = 35 t^4 - 84 t^5 + 70 t^6 - 20 t^7 on [0, 1] (c3_step: C3, S' = 140 t^3
+    (1 - t)^3).  The angle saturates at blend_hi over 10 deg (its peak, 34.8 deg at |alpha| = 36 deg by default)
+    and fades to 0 at 90 deg, both C3; continuous over the whole circle (no jump at +-pi).  Outside
+    |alpha| <= blend_hi the unsteady model has zero weight (item 5), so a_in only shapes the memory with which a
+    section re-enters the attached range; the steady loads at every angle do not depend on this choice.
 
 2. States (Leishman & Nguyen 1990 / theory.md 3.3, written for a variable speed) [states scaled: ours]
     xi1' = -(2V/c) b1 beta^2 xi1 + (2V/c) a_in + r_in
@@ -40,8 +44,15 @@ F_C (N/m, along +c, toward the leading edge), M (N m/m, about +e1, nose-up).
     as M -> 0 the impulsive lift is Theodorsen's apparent mass (with k_tc = 0.75), not 1.91 times it.
 
 4. Static-stall (Kirchhoff) correction at f = f(|alpha_E - alpha0|) (theory.md 3.4, Leishman & Beddoes 1989)
-    f = 1 - 0.3 exp((|alpha_E - alpha0| - alpha1)/S1)   (|alpha_E - alpha0| <= alpha1),
-        0.04 + 0.66 exp((alpha1 - |alpha_E - alpha0|)/S2)   (beyond; alpha1 is measured from alpha0)
+    f = f1 = 1 - 0.3 exp((|alpha_E - alpha0| - alpha1)/S1)   (|alpha_E - alpha0| <= alpha1),
+        f2 = 0.04 + 0.66 exp((alpha1 - |alpha_E - alpha0|)/S2)   (beyond; alpha1 is measured from alpha0)
+    with the break rounded [ours]: f = (f1 + f2)/2 - w P((f1 - f2)/w) where |f1 - f2| < w (and below d's peak),
+    P(x) = (5 + 15 x^2 - 5 x^4 + x^6)/32, w = min(1 deg x (0.66/S2 - 0.3/S1), 0.75 max(f1 - f2)): a smooth
+    minimum of the two branches (near alpha1 the published f is min(f1, f2)), C3 (P = |x|/2 with three
+    derivatives at |x| = 1), monotone (a convex weighting of two falling branches), the published f outside
+    about -0.4 .. +0.7 deg around alpha1 and below it by at most 5 w/32 at alpha1 itself (0.014 at M = 0.3,
+    0.037 at M = 0.5: 0.9 % and 2.4 % of C_N there).  dynamic_stall.kirchhoff_separation_point, the one home
+    of f (the separated-flow states of item 4b read it too).
     C_N^f = C_Na ((1 + sqrt f)/2)^2 (alpha_E - alpha0)
     C_C^f = eta C_Na (alpha_E - alpha0) alpha_E sqrt f      (= eta C_N^C tan alpha_E to first order: the potential
             lift is normal to the flow, so its chordwise part is C_N tan alpha; zero at alpha_E = alpha0, where
@@ -69,9 +80,15 @@ F_C (N/m, along +c, toward the leading edge), M (N m/m, about +e1, nose-up).
     are held at 0 (xdot = 0) and the loads are the four-state model's, bit for bit.
 
 5. Blend to the full-range static table (theory.md 3.5) [ours]
-    w = s((|alpha| - blend_lo)/(blend_hi - blend_lo)),  s(t) = 3t^2 - 2t^3 on [0, 1] (C1), defaults 22 / 32 deg
+    w = S((|alpha| - blend_lo)/(blend_hi - blend_lo)),  S of item 1 (C3), defaults 22 / 32 deg
     C_N^t = cl cos a + cd sin a,  C_C^t = cl sin a - cd cos a,  C_M^t = cm,  (cl, cd, cm) = table(alpha, M)
     F = (1 - w) F^bl + w q_c C^t   (for F_N, F_C; M likewise with q_c c)
+
+   Why C3 (items 1, 4, 5) [ours]: the outer blade sections cross the blend, the Kirchhoff break and a_in's
+   saturation twice a revolution.  A jump in the k-th alpha-derivative of the right-hand side costs a classical
+   RK4 step that straddles it a local error O(h^(k+1)); the crossings per second do not fall with h, so the
+   global order is min(4, k + 1): the former C1 weight (k = 2) and the kinks of a_in and f (k = 1) made the
+   30 s flight second order (docs/performance.md, "Order of convergence"); C3 (k = 4) keeps it fourth order.
 
 6. Low speed (theory.md 3.6) [ours]
     w_f = s(V / fade_speed), w_h = s(V / (1e-3 fade_speed)) (both 1 when fade_speed <= 0).  The loads are
@@ -107,7 +124,7 @@ from .tables import table_lookup
 __all__ = [
     "M_MAX", "V_EPS", "DEFAULT_FADE_SPEED", "DEFAULT_BLEND_LO", "DEFAULT_BLEND_HI", "SectionOptions",
     "DEFAULT_SECTION_OPTIONS", "section_loads", "section_state_coefficients", "effective_angle",
-    "kirchhoff_separation_point", "smoothstep", "attached_range_input", "leishman_nguyen_time_constants",
+    "kirchhoff_separation_point", "smoothstep", "c3_step", "attached_range_input", "SATURATION_WIDTH", "leishman_nguyen_time_constants",
     "N_SECTION_STATES", "N_ATTACHED_STATES", "separated_flow_coefficients",
 ]
 
@@ -127,6 +144,8 @@ HOLD_FRACTION = 1e-3
 with the loads (module docstring, item 6)."""
 DEFAULT_BLEND_LO = math.radians(22.0)
 DEFAULT_BLEND_HI = math.radians(32.0)
+SATURATION_WIDTH = math.radians(10.0)
+"""rad: the width beyond blend_hi over which a_in saturates at blend_hi (item 1)."""
 
 SectionOptions = namedtuple("SectionOptions", ["tc_factor", "fade_speed", "blend_lo", "blend_hi", "dynamic_stall"],
                             defaults=(0.0,))
@@ -154,6 +173,17 @@ def smoothstep(t):
 
 
 @numba.njit(cache=True, _nrt=False)
+def c3_step(t):
+    """C3 ramp S(t) = 35 t^4 - 84 t^5 + 70 t^6 - 20 t^7 on [0, 1], 0 below, 1 above (items 1 and 5)."""
+    if t <= 0.0:
+        return 0.0
+    if t >= 1.0:
+        return 1.0
+    t2 = t * t
+    return t2 * t2 * (35.0 + t * (-84.0 + t * (70.0 - 20.0 * t)))
+
+
+@numba.njit(cache=True, _nrt=False)
 def leishman_nguyen_time_constants(M, A1, b1, A2, b2, chord, a_sound, tc_factor):
     """(T_a, T_q) = tc_factor (K_a, K_q) c / a  (Leishman & Nguyen 1990; theory.md 3.3)."""
     beta = math.sqrt(1.0 - M * M)
@@ -171,8 +201,9 @@ def attached_range_input(alpha, pitch_rate, blend_hi):
     if a_abs <= blend_hi:
         return alpha, pitch_rate, 1.0
     if a_abs < _HALF_PI:
-        tau = (_HALF_PI - a_abs) / (_HALF_PI - blend_hi)
-        return math.copysign(blend_hi * tau, alpha), pitch_rate * tau, tau
+        tau = 1.0 - c3_step((a_abs - blend_hi) / (_HALF_PI - blend_hi))
+        u = c3_step((a_abs - blend_hi) * (1.0 / SATURATION_WIDTH))
+        return math.copysign(((1.0 - u) * a_abs + u * blend_hi) * tau, alpha), pitch_rate * tau, tau
     return 0.0, 0.0, 0.0
 
 
@@ -354,7 +385,7 @@ def section_loads(U_T, U_P, pitch_rate, chord, rho, a_sound, airfoil, opts, x, x
     if a_abs <= blend_lo:
         w = 0.0
     elif blend_hi > blend_lo:
-        w = smoothstep((a_abs - blend_lo) / (blend_hi - blend_lo))
+        w = c3_step((a_abs - blend_lo) / (blend_hi - blend_lo))
     else:
         w = 1.0
 
