@@ -1,6 +1,7 @@
 """Order of convergence of the paper's flight in the RK4 step, this checkout against a baseline, in one run.
 
     .venv/bin/python benchmarks/bench_order.py [--baseline 0249002] [--write docs/performance.md]
+    .venv/bin/python benchmarks/bench_order.py --ratios      # this checkout: the ratios over time, below
 
 For each version the flight is flown to 12 s and to 30 s at steps h = 2, 1, 0.5, 0.25, 0.125 ms (run_records,
 no health checks); the outputs are the final altitude (ft), forward speed (kt), blade 0's pitch (collective,
@@ -9,6 +10,10 @@ p = log2(|d_k| / |d_{k+1}|) (4 for a fourth-order scheme in its asymptotic range
 jump). ``--from-json`` renders saved outputs (``--json``) without flying. The baseline (the version before the break times, commit 0249002) is extracted with ``git archive`` and
 run in a child process with its own sources (benchmarks/baseline_src.py); each version keys its own Numba
 cache (tiltwing._cache). ``--baseline ''`` runs this checkout alone.
+
+``--ratios``: where in the flight the order is lost. This checkout's 30 s flight at 1, 0.5 and 0.25 ms
+(records every 10 ms); for each output the ratio rms(x(1) - x(0.5)) / rms(x(0.5) - x(0.25)) over time bins
+(16 for fourth order, 8 for third, 4 for second; about 1 where an output is still zero to round-off).
 """
 
 import argparse
@@ -53,6 +58,44 @@ def orders(rows):
         out[k] = [math.log2(abs(d[i]) / abs(d[i + 1])) if d[i + 1] != 0 and d[i] != 0 else float("nan")
                   for i in range(len(d) - 1)]
     return out
+
+
+RATIO_BINS = ((0.0, 6.0), (6.0, 12.0), (12.0, 18.0), (18.0, 21.0), (21.0, 24.0), (24.0, 27.0), (27.0, 30.0))
+
+
+def records(t_end, step_ms):
+    """(t, outputs (n, 4)) of the flight's records for one step (ms)."""
+    import numpy as np
+
+    from tiltwing.config import DEG, FT, KT, load_aircraft, scenario_from_dict
+    from tiltwing.timeloop import run_records
+
+    sc = scenario_from_dict({"solver": {"end_time_s": t_end, "step_s": step_ms * 1e-3}})
+    rec = run_records(load_aircraft(), sc)
+    a, y = rec.layout.addr, np.asarray(rec.y)
+    return np.asarray(rec.t), np.stack([y[:, a.q + a.z] / FT, y[:, a.qdot + a.x] / KT,
+                                        y[:, a.q + a.pitch[0]] / DEG, y[:, a.q + a.flap[0]] / DEG], axis=1)
+
+
+def ratio_table(t_end=30.0, steps=(1.0, 0.5, 0.25)):
+    """Markdown: the ratio of successive differences per output and time bin (module docstring)."""
+    import numpy as np
+
+    runs = [records(t_end, h) for h in steps]
+    n = min(len(t) for t, _ in runs)
+    t = runs[0][0][:n]
+    assert all(np.allclose(r[0][:n], t) for r in runs)
+    d1, d2 = runs[0][1][:n] - runs[1][1][:n], runs[1][1][:n] - runs[2][1][:n]
+    head = " | ".join(f"{lo:g}-{hi:g} s" for lo, hi in RATIO_BINS)
+    lines = [f"| output | {head} |", "|---|" + "---|" * len(RATIO_BINS)]
+    for k, name in enumerate(OUTPUTS):
+        cells = []
+        for lo, hi in RATIO_BINS:
+            m = (t >= lo) & (t <= hi + 1e-9)
+            r2 = math.sqrt(float(np.mean(d2[m, k] ** 2)))
+            cells.append(f"{math.sqrt(float(np.mean(d1[m, k] ** 2))) / r2:.1f}" if r2 > 0 else "-")
+        lines.append(f"| {name} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
 
 
 def child_run(src, t_ends):
@@ -104,7 +147,11 @@ if __name__ == "__main__":
     ap.add_argument("--write", default=None, help="the markdown file whose bench_order block is replaced")
     ap.add_argument("--json", default=None, help="also save the raw outputs there")
     ap.add_argument("--from-json", default=None, help="render saved outputs instead of flying")
+    ap.add_argument("--ratios", action="store_true", help="print this checkout's ratios over time and stop")
     a = ap.parse_args()
+    if a.ratios:
+        print(ratio_table())
+        raise SystemExit(0)
     t_ends = [float(x) for x in a.windows.split(",")]
     if a.from_json:
         raw = json.loads(Path(a.from_json).read_text())
