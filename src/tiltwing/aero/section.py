@@ -46,7 +46,7 @@ F_C (N/m, along +c, toward the leading edge), M (N m/m, about +e1, nose-up).
 4. Static-stall (Kirchhoff) correction at f = f(|alpha_E - alpha0|) (theory.md 3.4, Leishman & Beddoes 1989)
     f = f1 = 1 - 0.3 exp((|alpha_E - alpha0| - alpha1)/S1)   (|alpha_E - alpha0| <= alpha1),
         f2 = 0.04 + 0.66 exp((alpha1 - |alpha_E - alpha0|)/S2)   (beyond; alpha1 is measured from alpha0)
-    with the break rounded [ours]: f = (f1 + f2)/2 - w P((f1 - f2)/w) where |f1 - f2| < w (and below d's peak),
+    with the break rounded [ours]: f = (f1 + f2)/2 - w P((f1 - f2)/w) where |f1 - f2| < w (below f1 - f2's peak),
     P(x) = (5 + 15 x^2 - 5 x^4 + x^6)/32, w = min(1 deg x (0.66/S2 - 0.3/S1), 0.75 max(f1 - f2)): a smooth
     minimum of the two branches (near alpha1 the published f is min(f1, f2)), C3 (P = |x|/2 with three
     derivatives at |x| = 1), monotone (a convex weighting of two falling branches), the published f outside
@@ -124,8 +124,8 @@ from .tables import table_lookup
 __all__ = [
     "M_MAX", "V_EPS", "DEFAULT_FADE_SPEED", "DEFAULT_BLEND_LO", "DEFAULT_BLEND_HI", "SectionOptions",
     "DEFAULT_SECTION_OPTIONS", "section_loads", "section_state_coefficients", "effective_angle",
-    "kirchhoff_separation_point", "smoothstep", "c3_step", "attached_range_input", "SATURATION_WIDTH", "leishman_nguyen_time_constants",
-    "N_SECTION_STATES", "N_ATTACHED_STATES", "separated_flow_coefficients",
+    "kirchhoff_separation_point", "smoothstep", "c3_step", "attached_range_input", "SATURATION_WIDTH",
+    "leishman_nguyen_time_constants", "N_SECTION_STATES", "N_ATTACHED_STATES", "separated_flow_coefficients",
 ]
 
 N_ATTACHED_STATES = 4
