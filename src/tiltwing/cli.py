@@ -315,7 +315,7 @@ def _open_writer(cls, nc: Path, sim, attrs: dict, overwrite: bool):
     from .atomic_files import write_error
 
     try:
-        return cls(nc, sim.layout, attrs=attrs, overwrite=overwrite), None
+        return cls(nc, sim.layout, max_records=len(sim.rec_t), attrs=attrs, overwrite=overwrite), None
     except FileExistsError as e:
         msg = str(e) if "symbolic link" in str(e) else f"{nc} exists; pass --overwrite to replace it, or choose another --out"
         return None, _fail_input(msg)
@@ -341,7 +341,7 @@ def _conclude(args, scenario, out: Path, nc: Path, sim, writer, monitor, guard, 
                          "(no CSV, figures or summary)\n")
         return stop.exit_code
     if writer.rewrite_note:
-        sys.stderr.write(f"tiltwing: note: {nc} is complete but was {writer.rewrite_note}; it opens more slowly\n")
+        sys.stderr.write(f"tiltwing: note: {nc}: {writer.rewrite_note}\n")
     try:
         return _after_run(args, scenario, out, nc, sim, monitor, writer.dataset, argv)
     except Exception as e:  # the results are complete; a bug in the CSV writer or the figures
@@ -363,9 +363,9 @@ def _manoeuvre_attrs(sim, scenario) -> dict:
     """``manoeuvre`` ("flown" or "missed") and ``manoeuvre_missed`` of the whole run, as simulate() sets them."""
     from .api import judge
     from .mission import missed_message
-    from .results import build_dataset
+    from .results import results_table
 
-    missed = judge(build_dataset(sim.records()), scenario)
+    missed = judge(results_table(sim.records()), scenario)
     return dict(manoeuvre="missed" if missed else "flown", manoeuvre_missed=missed_message(missed))
 
 
@@ -398,7 +398,8 @@ def _finalize(writer, sim, monitor, guard, complete: bool, reason: str, extra: d
 
 
 def _after_run(args, scenario, out: Path, nc: Path, sim, monitor, ds=None, argv=()) -> int:
-    """Summary, criteria, CSV and figures from ``ds``, the Dataset the file holds (read from it if None).
+    """Summary, criteria, CSV and figures from ``ds``, the results the file holds (results_table.Table; read
+    from the file if None).
 
     The figures are started first (figure_jobs: a share drawn in a forked process where a core is free), the
     summary and the criteria printed while they are drawn; a figure that fails is named, the others kept."""

@@ -3,49 +3,32 @@
 Dimensions: ``time`` (s), ``blade`` (index), ``section`` (Gauss point radius, m). SI variables carry SI units;
 a few variables are repeated in the field's customary units (ft, kt, deg) with the unit in their name.
 docs/outputs.md lists every variable; ``output_table_markdown`` generates that list.
+
+``results_table`` gives the same variables without xarray (results_table.Table: what ``tiltwing fly`` reads
+back, the summary, the criteria, the CSV and the figures); ``build_dataset`` the xarray Dataset of the API.
+xarray is imported only by what returns or reads a Dataset (it and pandas cost more than the command's work
+outside the flight).
 """
 
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
-import xarray as xr
 
 from .atomic_files import remove_stale_temporaries, rewrite_atomically
 from .config import FT, KT
 from .flight_control import PHASES
 from .layout import OUT, PITCH_LINK_OUT
+from .records import Records  # noqa: F401 (its home; re-exported for the readers of the results)
+from .results_table import Column, Table
+
+if TYPE_CHECKING:
+    import xarray as xr
 
 RAD2DEG = 180.0 / np.pi
-
-
-@dataclass
-class Records:
-    """Raw records of a run (numpy): times (n,), states (n, n_y), outputs (n, n_diag), sections
-    (n, n_b, n_p, 8), the layout that names them, and how the run went (meta)."""
-
-    t: np.ndarray
-    y: np.ndarray
-    diag: np.ndarray
-    sec: np.ndarray
-    layout: object
-    meta: dict = field(default_factory=dict)
-
-    def q(self, name: str) -> np.ndarray:
-        """Coordinate ``name`` over time (n,), or a blade joint 'beta', 'theta', 'zeta' (n, n_b) (SI)."""
-        return self.y[:, self.layout.blocks["q"].start + self.layout.q_index(name)]
-
-    def qdot(self, name: str) -> np.ndarray:
-        """Rate of coordinate ``name`` over time, as ``q``."""
-        return self.y[:, self.layout.qdot_index(name)]
-
-    @classmethod
-    def empty(cls, layout) -> "Records":
-        return cls(t=np.zeros(0), y=np.zeros((0, layout.n_y)), diag=np.zeros((0, layout.n_diag)),
-                   sec=np.zeros((0, layout.n_blades, layout.n_points, 8)), layout=layout)
 
 
 COORD_ATTRS = {
@@ -245,20 +228,39 @@ def _blade_rows(rec, beta, theta, zeta) -> list[tuple]:
     ]
 
 
-def build_dataset(rec, attrs: dict | None = None) -> xr.Dataset:
+def results_table(rec, attrs: dict | None = None) -> Table:
+    """The results of ``rec`` (Records) as a Table: the coordinates, every row of dataset_rows with its CF
+    attributes (variable_attrs), the global attributes GLOBAL_ATTRS, complete=1 and ``attrs`` (None values
+    left out)."""
     lay = rec.layout
-    no_fill = {"_FillValue": None}  # CF 2.5.1: coordinates have no missing values (xarray adds NaN to floats)
-    coords = dict(time=xr.Variable("time", rec.t, attrs=COORD_ATTRS["time"], encoding=no_fill),
-                  blade=xr.Variable("blade", np.arange(lay.n_blades), attrs=COORD_ATTRS["blade"], encoding=no_fill),
-                  section=xr.Variable("section", lay.section_radii, attrs=COORD_ATTRS["section"], encoding=no_fill))
+    coords = dict(time=Column(("time",), rec.t, COORD_ATTRS["time"]),
+                  blade=Column(("blade",), np.arange(lay.n_blades), COORD_ATTRS["blade"]),
+                  section=Column(("section",), lay.section_radii, COORD_ATTRS["section"]))
     if lay.n_rotors > 1:
-        coords["rotor"] = xr.Variable("rotor", np.arange(lay.n_rotors), attrs=COORD_ATTRS["rotor"], encoding=no_fill)
-    data_vars = {name: xr.Variable(dims, np.asarray(data), attrs=variable_attrs(name, units, long_name))
+        coords["rotor"] = Column(("rotor",), np.arange(lay.n_rotors), COORD_ATTRS["rotor"])
+    data_vars = {name: Column(dims, data, variable_attrs(name, units, long_name))
                  for name, dims, data, units, long_name in dataset_rows(rec)}
-    ds = xr.Dataset({**coords, **data_vars})  # dimension coordinates first, as before
-    ds.attrs.update(GLOBAL_ATTRS, complete=1)
-    if attrs:
-        ds.attrs.update({k: v for k, v in attrs.items() if v is not None})
+    table = Table(coords, data_vars, dict(GLOBAL_ATTRS, complete=1))
+    table.attrs.update({k: v for k, v in (attrs or {}).items() if v is not None})
+    return table
+
+
+def build_dataset(rec, attrs: dict | None = None) -> xr.Dataset:
+    """The results of ``rec`` as an xarray Dataset (the columns of results_table)."""
+    return as_dataset(results_table(rec, attrs))
+
+
+def as_dataset(table: Table) -> xr.Dataset:
+    """``table`` as an xarray Dataset: the same arrays (shared), attributes and order, the dimension
+    coordinates first and without a _FillValue (CF 2.5.1: xarray would give float coordinates NaN)."""
+    import xarray as xr
+
+    no_fill = {"_FillValue": None}
+    variables = {name: xr.Variable(c.dims, c.values, attrs=c.attrs, encoding=no_fill)
+                 for name, c in table.coords.items()}
+    variables.update((name, xr.Variable(c.dims, c.values, attrs=c.attrs)) for name, c in table.data_vars.items())
+    ds = xr.Dataset(variables)
+    ds.attrs.update(table.attrs)
     return ds
 
 
@@ -277,16 +279,19 @@ REASON_RUNNING = "in progress (or the run was killed without a chance to close t
 class ResultsWriter:
     """The results file written as the run goes (netCDF-4 via h5netcdf; docs/reliability.md).
 
-    The file is created at the start with every variable of build_dataset (units, long names), an unlimited
-    ``time`` dimension and the global attributes complete=0, reason=REASON_RUNNING. ``append(records)``
-    grows the time dimension by the new records and flushes the HDF5 file, so the file on disk is always a
-    readable dataset of the run up to the last chunk written. ``close(complete, reason, attrs)`` sets the
-    final attributes (complete=1 only for a run that reached its end time) and closes it.
+    The file is created at the start with every variable of results_table (units, long names) and the global
+    attributes complete=0, reason=REASON_RUNNING. Its ``time`` dimension is a fixed one, as long as the records
+    written: every variable is an HDF5 dataset that can grow up to ``max_records`` (the run's capacity), and
+    ``append(records)`` grows them all by the new records and flushes the HDF5 file, so the file on disk is
+    always a readable dataset of the run up to the last chunk written, and quick to open (an unlimited
+    dimension would make h5netcdf size it by visiting every variable, at every variable created and opened).
+    ``close(complete, reason, attrs)`` sets the final attributes (complete=1 only for a run that reached its
+    end time) and closes it; the file is then final as it stands, with nothing rewritten.
 
     Without ``overwrite`` the file is created exclusively: an existing file raises FileExistsError.
     """
 
-    def __init__(self, path: Path, layout, attrs: dict | None = None, overwrite: bool = False,
+    def __init__(self, path: Path, layout, max_records: int, attrs: dict | None = None, overwrite: bool = False,
                  chunk_records: int = 100):
         import h5netcdf
         import h5py
@@ -299,34 +304,29 @@ class ResultsWriter:
         # locking=False: a reader (tiltwing plot, xarray) can open the live file between chunks; one writer
         # only, which the exclusive create ("x") and the link check above ensure
         self._h5 = h5py.File(self.path, "w" if overwrite else "x", track_order=True, locking=False)
-        self.rewrite_note = ""
-        self.dataset = None  #: after a close with records rewritten: the Dataset the file holds
+        self.rewrite_note = ""  #: after a close that had to salvage the file: what happened
+        self.dataset = None  #: after a clean close given the records: the results the file holds (a Table)
+        self.max_records = int(max_records)
         try:
             self._nc = h5netcdf.File(self._h5, "w")
-            ds = build_dataset(Records.empty(layout))
+            table = results_table(Records.empty(layout))
             nc = self._nc
-            nc.dimensions = {"time": None, "blade": layout.n_blades, "section": layout.n_points,
+            # laid out at its full length (a fixed dimension), each variable resizable up to it, then cut to 0
+            nc.dimensions = {"time": self.max_records, "blade": layout.n_blades, "section": layout.n_points,
                              **({"rotor": layout.n_rotors} if layout.n_rotors > 1 else {})}
-            # h5netcdf sizes an unlimited dimension by visiting every variable attached to it, at every variable
-            # created (66 here: 0.7 s of the command); while the file is laid out the size is 0, so it is given
-            # through h5netcdf's own cache of the size (an attribute of that name; without it, only slower)
-            time_dim = nc.dimensions["time"]
-            time_dim.__dict__["_cached_size"] = 0
-            try:
-                for name in nc.dimensions:
-                    c = ds[name]
-                    v = nc.create_variable(name, c.dims, c.dtype, chunks=(chunk_records,) if name == "time" else None)
-                    if name != "time":
-                        v[...] = c.values
-                    v.attrs.update(char_attrs(c.attrs))
-                for name, da in ds.data_vars.items():
-                    shape = tuple(chunk_records if d == "time" else ds.sizes[d] for d in da.dims)
-                    v = nc.create_variable(name, da.dims, da.dtype, chunks=shape)
-                    v.attrs.update(char_attrs(da.attrs))
-            finally:
-                time_dim.__dict__.pop("_cached_size", None)
-            self._dsets = {name: self._h5[name] for name in ["time", *ds.data_vars]}
-            self.attrs = dict(ds.attrs)
+            chunk = max(1, min(chunk_records, self.max_records))
+            for name, c in table.variables.items():
+                sizes = [self.max_records if d == "time" else table.sizes[d] for d in c.dims]
+                if "time" in c.dims:
+                    v = nc.create_variable(name, c.dims, c.dtype, maxshape=tuple(sizes),
+                                           chunks=tuple(chunk if d == "time" else n for d, n in zip(c.dims, sizes)))
+                else:
+                    v = nc.create_variable(name, c.dims, c.dtype, data=c.values)
+                v.attrs.update(char_attrs(c.attrs))
+            self._dsets = {name: self._h5[name] for name, c in table.variables.items() if "time" in c.dims}
+            for dset in self._dsets.values():
+                dset.resize(0, axis=0)
+            self.attrs = dict(table.attrs)
             self.attrs.update({k: v for k, v in (attrs or {}).items() if v is not None})
             self.attrs.update(complete=0, reason=REASON_RUNNING)
             nc.attrs.update(char_attrs(self.attrs))
@@ -347,11 +347,14 @@ class ResultsWriter:
         n0, n1 = self.n, self.n + len(rec.t)
         if n1 == n0:
             return
+        if n1 > self.max_records:
+            raise ValueError(f"{self.path}: {n1} records exceed the {self.max_records} the file was laid out for")
         data = dict(time=rec.t)
         data.update((name, d) for name, _dims, d, _u, _l in dataset_rows(rec))
         try:
             self._write(data, n0, n1)
-            self._nc.attrs["simulated_time_s"] = float(rec.t[-1])
+            self.attrs["simulated_time_s"] = float(rec.t[-1])
+            self._nc.attrs["simulated_time_s"] = self.attrs["simulated_time_s"]
             self.flush()
         except Exception as e:
             self.failed = f"writing the records from t = {float(rec.t[0]):.2f} s failed: {_os_reason(e)}"
@@ -390,13 +393,11 @@ class ResultsWriter:
     def close(self, complete: bool, reason: str, attrs: dict | None = None, records=None) -> None:
         """Final attributes and close (idempotent).
 
-        With ``records`` (all the records appended, e.g. kept in memory by the run), the file is then
-        rewritten once, atomically (atomic_files.rewrite_atomically), with a fixed-size time dimension:
-        the same variables, values and attributes, but quick to open (h5netcdf sizes an unlimited dimension
-        by visiting every variable, which makes opening the streamed file take seconds). If the rewrite
-        fails or finds no room, the streamed file stays, closed, its attributes final, and ``rewrite_note``
-        says why. If the streamed file itself could not be closed cleanly (a full disk), it is replaced by the
-        records (salvage): whatever happens, the file holds the records appended, readable.
+        ``records`` (all the records appended, e.g. kept in memory by the run) are what the file holds: after
+        a clean close they become ``dataset`` (its readers, the CSV and the figures, need not open the file
+        again). If the file could not be written or closed cleanly (a full disk) and does not hold them bit
+        for bit, it is replaced by them (salvage) and ``rewrite_note`` says so: whatever happens, the file
+        holds the records appended, readable.
         """
         if self._h5 is None:
             return
@@ -421,11 +422,11 @@ class ResultsWriter:
             self._h5 = None
         if records is None or len(records.t) != self.n:
             return
+        if not self.failed:
+            self.dataset = results_table(records, attrs=self.attrs)
+            return
         ds = build_dataset(records, attrs=self.attrs)
-        self.rewrite_note = rewrite_atomically(cf_encoded(ds), self.path)
-        if not self.rewrite_note:  # the file holds exactly ds: its readers (CSV, figures) need not open it again
-            self.dataset = ds
-        if self.rewrite_note and self.failed and not faithful(self.path, ds):
+        if not faithful(self.path, ds):
             self.rewrite_note = salvage(ds, self.path)
 
 
@@ -451,6 +452,8 @@ def _os_reason(e: BaseException) -> str:
 def faithful(path: Path, ds: xr.Dataset) -> bool:
     """The file opens and holds exactly the data of ``ds`` (every variable, bit for bit): after a failed write
     HDF5 can leave a readable file whose last flushed chunks were never stored (a full disk)."""
+    import xarray as xr
+
     try:
         with xr.open_dataset(path, engine="h5netcdf") as f:
             if f.sizes.get("time", -1) != ds.sizes["time"]:
@@ -478,7 +481,7 @@ def salvage(ds: xr.Dataset, path: Path) -> str:
 def estimated_bytes(layout, n_records: int, chunk_records: int = 100) -> int:
     """Size of a results file of n_records (streamed: whole chunks of chunk_records), bytes, with 200 kB for the
     attributes and the HDF5 metadata (measured: about 100 kB)."""
-    ds = build_dataset(Records.empty(layout))
+    ds = results_table(Records.empty(layout))
     per = sum(v.dtype.itemsize * int(np.prod([ds.sizes[d] for d in v.dims if d != "time"]))
               for v in ds.variables.values() if "time" in v.dims)
     n = -(-max(n_records, 1) // chunk_records) * chunk_records

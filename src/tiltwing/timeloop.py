@@ -34,7 +34,7 @@ from .plant import contact_functions
 from .breaks import break_times
 from .config import Aircraft, Scenario
 from .model import build_model, initial_state
-from .results import Records
+from .records import Records
 
 STATUS_OK, STATUS_NONFINITE, STATUS_CHATTER = 0, 1, 2
 #: contact switches one step may hold: each contact function crosses zero at most a few times in a resolved

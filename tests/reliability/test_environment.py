@@ -1,7 +1,6 @@
 """Hostile environments (issue 14), each in a real subprocess: a Numba cache folder that cannot be written, a
 file-size limit (``ulimit -f``) and a full disk (a small tmpfs, mounted for the test; skipped where mount is
-not allowed), SIGHUP and SIGQUIT during a run (and the live file read meanwhile), SIGKILL during the final
-rewrite, no room for the final rewrite. Exit codes as in docs/reliability.md; no traceback, no signal death;
+not allowed), SIGHUP and SIGQUIT during a run (and the live file read meanwhile), SIGKILL as the file is closed. Exit codes as in docs/reliability.md; no traceback, no signal death;
 every chunk written stays readable, equal bit for bit to an uninterrupted run."""
 
 from __future__ import annotations
@@ -150,24 +149,22 @@ def test_sighup_sigquit_close_the_file(tmp_path, sig, code, reason):
     assert ds.sizes["time"] % 100 == 0 and np.array_equal(ds.altitude.values[:100], live.altitude.values[:100])
 
 
-KILL_IN_REWRITE = ("import os, signal, sys, tiltwing.atomic_files as A\n"
-                   "def killed(fd, data):\n"
-                   "    os.write(fd, bytes(data[:len(data) // 2]))\n"
-                   "    os.kill(os.getpid(), signal.SIGKILL)\n"
-                   "A._write_all = killed\n"
-                   "from tiltwing.cli import main\n"
-                   "sys.exit(main(sys.argv[1:]))\n")
+KILL_AT_CLOSE = ("import os, signal, sys, tiltwing.results as R\n"
+                 "R.ResultsWriter.close = lambda self, *a, **k: os.kill(os.getpid(), signal.SIGKILL)\n"
+                 "from tiltwing.cli import main\n"
+                 "sys.exit(main(sys.argv[1:]))\n")
 
 
-def test_kill_during_the_final_rewrite(tmp_path, reference_3s):
-    """SIGKILL half-way through the final rewrite: no temporary file left, results.nc the streamed file of the
-    whole run (closed, complete=1)."""
+def test_kill_when_the_file_is_closed(tmp_path, reference_3s):
+    """SIGKILL as the results file is to be closed, after the last chunk: the file as streamed, never closed, is
+    whole (every record, bit for bit) and says the run was cut short (complete=0, the running reason); no
+    temporary file beside it (nothing is rewritten)."""
     s = write(tmp_path / "s.toml", THREE_S)
-    r = run_py(["-c", KILL_IN_REWRITE, "fly", "--scenario", s, "--out", tmp_path / "o", "--quiet", "--no-plots"])
+    r = run_py(["-c", KILL_AT_CLOSE, "fly", "--scenario", s, "--out", tmp_path / "o", "--quiet", "--no-plots"])
     assert r.returncode == -signal.SIGKILL
     assert sorted(p.name for p in (tmp_path / "o").iterdir()) == ["results.nc"]
     ds = load(tmp_path / "o" / "results.nc")
-    assert int(ds.attrs["complete"]) == 1 and ds.sizes["time"] == 301
+    assert int(ds.attrs["complete"]) == 0 and ds.attrs["reason"] == REASON_RUNNING and ds.sizes["time"] == 301
     assert np.array_equal(ds.flap.values, reference_3s.flap.values)
 
 
@@ -182,30 +179,8 @@ def test_stale_temporary_removed(tmp_path):
     assert not stale.exists() and other.exists()
 
 
-def test_no_room_for_the_final_rewrite(tmp_path, run_main, monkeypatch):
-    """Room for the streamed file but not for its copy: the run is complete (exit 0), the streamed file kept
-    with complete=1, and a note says it was not rewritten."""
-    import tiltwing.atomic_files as A
-
-    real = A.space_problem
-    calls = []
-
-    def second_call_fails(folder, nbytes):
-        calls.append(nbytes)
-        return "no room (test)" if len(calls) == 2 else real(folder, nbytes)
-
-    monkeypatch.setattr(A, "space_problem", second_call_fails)
-    s = write(tmp_path / "s.toml", "[solver]\nend_time_s = 1.0\n")
-    rc, out, err = run_main("fly", "--scenario", s, "--out", tmp_path / "o", "--quiet", "--no-plots")
-    assert rc == 0, err
-    assert "is complete but was not rewritten (no room (test))" in err
-    ds = load(tmp_path / "o" / "results.nc")
-    assert int(ds.attrs["complete"]) == 1 and ds.sizes["time"] == 101
-
-
-
 def test_sigterm_while_the_file_is_closed(tmp_path, run_main, monkeypatch):
-    """SIGTERM arriving while the results file is closed and rewritten: held until the file is whole, then
+    """SIGTERM arriving while the results file is closed: held until the file is whole, then
     honoured (exit 143), the results complete."""
     import os
 
