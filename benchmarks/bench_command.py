@@ -1,7 +1,7 @@
 """The whole command, warm: ``tiltwing fly`` (imports, kernels loaded from the cache, model, flight, results
 file, summary, figures) and ``simulate()`` in a fresh process, this checkout against a baseline in one run.
 
-    .venv/bin/python benchmarks/bench_command.py [--baseline 713d877] [--runs 3]
+    .venv/bin/python benchmarks/bench_command.py [--baseline ff86cf5] [--runs 3]
 
 Each measurement is a fresh process (wall time from its start to its exit, as a user sees it), one core for
 the kernels (OMP/NUMBA threads 1); each version has been run once untimed so that its Numba cache is filled
@@ -13,6 +13,12 @@ kernel included); the wall time without it (what this benchmark is about: the lo
 bench_flight.py's); and for ``fly`` the moment the summary reaches standard output (the result, before the
 figures are done). The load average is printed before and after. The baseline's sources:
 benchmarks/baseline_src.py.
+
+Beside them, measured the same way in the same run: ``fly --no-plots`` (the command for scripted use), and
+the floor of any process that flies with Numba: ``python -c`` importing numba and calling one trivial
+``@njit(cache=True)`` kernel loaded from its cache (Numba initialises its CPU target at the first kernel
+load, whatever the kernel: that imports scipy.linalg for BLAS); it needs no tiltwing and is the same for both
+versions (it is run once per round).
 """
 
 import argparse
@@ -29,10 +35,12 @@ import numpy as np
 
 from baseline_src import ROOT, extract
 
-#: the version before issue 15 items 3 and 4 (round 3): per-file cache keys, figures beside the summary
-BASELINE = "713d877"
+#: the version before issue 15 item 3, round 4 (the results file rewritten at the close, xarray in the command)
+BASELINE = "ff86cf5"
 SIMULATE = "import tiltwing; ds = tiltwing.simulate(); print(f\"simulated in {ds.attrs['wall_time_s']} s of wall\")"
 LOOP = re.compile(r"simulated .*?in ([0-9.]+) s of wall")
+FLOOR_KERNEL = "from numba import njit\n\n\n@njit(cache=True)\ndef one(x):\n    return x + 1.0\n"
+FLOOR = "import floor_kernel; floor_kernel.one(1.0)"
 
 
 def timed(argv, src, cwd) -> dict:
@@ -52,28 +60,42 @@ def timed(argv, src, cwd) -> dict:
     wall = time.perf_counter() - t0
     r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
     cpu = r1.ru_utime - r0.ru_utime + r1.ru_stime - r0.ru_stime
-    return dict(wall=wall, loop=loop, outside=wall - loop, result=result, cpu=cpu)
+    return dict(wall=wall, loop=loop or 0.0, outside=wall - (loop or 0.0), result=result or wall, cpu=cpu)
 
 
 def commands(out):
-    return {"fly": [sys.executable, "-m", "tiltwing", "fly", "--quiet", "--overwrite", "--out", out],
-            "simulate": [sys.executable, "-c", SIMULATE]}
+    fly = [sys.executable, "-m", "tiltwing", "fly", "--quiet", "--overwrite", "--out", out]
+    return {"fly": fly, "fly_noplots": fly + ["--no-plots"], "simulate": [sys.executable, "-c", SIMULATE]}
+
+
+#: the medians reported for each command
+KEYS = {"fly": ("wall", "cpu", "loop", "outside", "result"), "fly_noplots": ("wall", "cpu", "loop", "outside"),
+        "simulate": ("wall", "cpu", "loop", "outside"), "floor": ("wall", "cpu")}
 
 
 def run(baseline=BASELINE, runs=3):
     srcs = {"baseline": extract(baseline), "current": str(ROOT / "src")}
-    res = {(v, c): [] for v in srcs for c in ("fly", "simulate")}
+    res = {(v, c): [] for v in srcs for c in KEYS}
     with tempfile.TemporaryDirectory() as tmp:
         cmds = commands(str(Path(tmp) / "out"))
+        (Path(tmp) / "floor_kernel.py").write_text(FLOOR_KERNEL)
+        floor = [sys.executable, "-c", FLOOR]
+        os.environ["NUMBA_CACHE_DIR"] = str(Path(tmp) / "numba-floor")  # the floor's kernel only
+        timed(floor, tmp, tmp)  # compile it into its cache, untimed
+        del os.environ["NUMBA_CACHE_DIR"]
         for v, src in srcs.items():  # fill each version's cache, untimed
             timed(cmds["simulate"], src, tmp)
         for _ in range(runs):
             for c, argv in cmds.items():
                 for v, src in srcs.items():
                     res[v, c].append(timed(argv, src, tmp))
+            os.environ["NUMBA_CACHE_DIR"] = str(Path(tmp) / "numba-floor")
+            res["current", "floor"].append(timed(floor, tmp, tmp))
+            del os.environ["NUMBA_CACHE_DIR"]
+    res["baseline", "floor"] = res["current", "floor"]
     out = {}
-    for c in ("fly", "simulate"):
-        for k in ("wall", "cpu", "loop", "outside", "result") if c == "fly" else ("wall", "cpu", "loop", "outside"):
+    for c, keys in KEYS.items():
+        for k in keys:
             med = {v: float(np.median([r[k] for r in res[v, c]])) for v in srcs}
             out[f"{c}_{k}"] = (med["baseline"], med["current"], med["current"] / med["baseline"])
     return out
@@ -87,6 +109,6 @@ if __name__ == "__main__":
     print(f"load average before: {os.getloadavg()[0]:.2f}")
     rows = run(a.baseline, a.runs)
     print(f"load average after:  {os.getloadavg()[0]:.2f}")
-    print(f"{'':18s} {'baseline':>9s} {'current':>9s} {'ratio':>6s}")
+    print(f"{'':22s} {'baseline':>9s} {'current':>9s} {'ratio':>6s}")
     for k, (b, c, r) in rows.items():
-        print(f"{k:18s} {b:9.3f} {c:9.3f} {r:6.2f}")
+        print(f"{k:22s} {b:9.3f} {c:9.3f} {r:6.2f}")

@@ -40,7 +40,7 @@ STAGES = (
     ("health monitor", "tiltwing.health", "Monitor.__init__"),
     ("open the results file", "tiltwing.cli", "_open_writer"),
     ("the run loop (chunks, health, writes)", "tiltwing.timeloop", "run"),
-    ("close the results file (rewrite)", "tiltwing.cli", "_finalize"),
+    ("close the results file", "tiltwing.cli", "_finalize"),
     ("build the Dataset", "tiltwing.results", "build_dataset"),
     ("judge the manoeuvre", "tiltwing.cli", "_manoeuvre_attrs"),
     ("judge the manoeuvre", "tiltwing.api", "judge"),
