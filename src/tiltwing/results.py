@@ -277,7 +277,8 @@ REASON_RUNNING = "in progress (or the run was killed without a chance to close t
 
 
 class ResultsWriter:
-    """The results file written as the run goes (netCDF-4 via h5netcdf; docs/reliability.md).
+    """The results file written as the run goes (netCDF-4, laid out with h5py as netCDF-C and h5netcdf lay it
+    out; docs/reliability.md).
 
     The file is created at the start with every variable of results_table (units, long names) and the global
     attributes complete=0, reason=REASON_RUNNING. Its ``time`` dimension is a fixed one, as long as the records
@@ -293,7 +294,6 @@ class ResultsWriter:
 
     def __init__(self, path: Path, layout, max_records: int, attrs: dict | None = None, overwrite: bool = False,
                  chunk_records: int = 100):
-        import h5netcdf
         import h5py
 
         self.path = Path(path)
@@ -308,28 +308,13 @@ class ResultsWriter:
         self.dataset = None  #: after a clean close given the records: the results the file holds (a Table)
         self.max_records = int(max_records)
         try:
-            self._nc = h5netcdf.File(self._h5, "w")
             table = results_table(Records.empty(layout))
-            nc = self._nc
-            # laid out at its full length (a fixed dimension), each variable resizable up to it, then cut to 0
-            nc.dimensions = {"time": self.max_records, "blade": layout.n_blades, "section": layout.n_points,
-                             **({"rotor": layout.n_rotors} if layout.n_rotors > 1 else {})}
-            chunk = max(1, min(chunk_records, self.max_records))
-            for name, c in table.variables.items():
-                sizes = [self.max_records if d == "time" else table.sizes[d] for d in c.dims]
-                if "time" in c.dims:
-                    v = nc.create_variable(name, c.dims, c.dtype, maxshape=tuple(sizes),
-                                           chunks=tuple(chunk if d == "time" else n for d, n in zip(c.dims, sizes)))
-                else:
-                    v = nc.create_variable(name, c.dims, c.dtype, data=c.values)
-                v.attrs.update(char_attrs(c.attrs))
-            self._dsets = {name: self._h5[name] for name, c in table.variables.items() if "time" in c.dims}
-            for dset in self._dsets.values():
-                dset.resize(0, axis=0)
+            self._dsets = _lay_out(self._h5, table, self.max_records, max(1, min(chunk_records, self.max_records)))
             self.attrs = dict(table.attrs)
             self.attrs.update({k: v for k, v in (attrs or {}).items() if v is not None})
             self.attrs.update(complete=0, reason=REASON_RUNNING)
-            nc.attrs.update(char_attrs(self.attrs))
+            _set_attrs(self._h5.attrs, self.attrs)
+            _provenance(self._h5)
             self.n = 0
             self.failed = ""  #: why a write failed ("" while none did)
             self.flush()
@@ -338,7 +323,6 @@ class ResultsWriter:
             raise
 
     def flush(self) -> None:
-        self._nc.flush()
         self._h5.flush()
 
     def append(self, rec) -> None:
@@ -354,7 +338,7 @@ class ResultsWriter:
         try:
             self._write(data, n0, n1)
             self.attrs["simulated_time_s"] = float(rec.t[-1])
-            self._nc.attrs["simulated_time_s"] = self.attrs["simulated_time_s"]
+            _set_attrs(self._h5.attrs, dict(simulated_time_s=self.attrs["simulated_time_s"]))
             self.flush()
         except Exception as e:
             self.failed = f"writing the records from t = {float(rec.t[0]):.2f} s failed: {_os_reason(e)}"
@@ -387,7 +371,7 @@ class ResultsWriter:
     def set_attrs(self, **attrs) -> None:
         a = {k: v for k, v in attrs.items() if v is not None}
         self.attrs.update(a)
-        self._nc.attrs.update(char_attrs(a))
+        _set_attrs(self._h5.attrs, a)
         self.flush()
 
     def close(self, complete: bool, reason: str, attrs: dict | None = None, records=None) -> None:
@@ -405,15 +389,11 @@ class ResultsWriter:
         a.update(complete=int(bool(complete)), reason=reason)
         self.attrs.update(a)
         try:
-            self._nc.attrs.update(char_attrs(a))
+            _set_attrs(self._h5.attrs, a)
             self.flush()
-            self._nc.close()
         except Exception as e:  # noqa: BLE001
             self.failed = self.failed or f"closing the file failed: {_one_line(e)}"
         finally:
-            # h5netcdf closes again when collected unless marked closed, and after a failed flush that second
-            # close touches the closed HDF5 file: a segmentation fault
-            self._nc._closed = True
             self._dsets = {}
             try:
                 self._h5.close()
@@ -428,6 +408,51 @@ class ResultsWriter:
         ds = build_dataset(records, attrs=self.attrs)
         if not faithful(self.path, ds):
             self.rewrite_note = salvage(ds, self.path)
+
+
+def _lay_out(h5, table: Table, max_records: int, chunk: int) -> dict:
+    """Create every variable of ``table`` in the open HDF5 file ``h5`` as netCDF-4 lays it out (what h5netcdf
+    writes, without its per-variable bookkeeping: 0.2 s for the 66 variables): each dimension coordinate a
+    dimension scale with its ``_Netcdf4Dimid``, each variable attached to the scales of its dimensions with
+    its ``_Netcdf4Coordinates``, then its attributes. The time-dependent variables start empty, chunked by
+    ``chunk`` records, able to grow to ``max_records`` (a fixed dimension: not unlimited). Returns them."""
+    ids = {name: np.array(i, dtype=np.int32) for i, name in enumerate(table.coords)}
+    growing = {}
+    for name, c in table.variables.items():
+        rest = tuple(table.sizes[d] for d in c.dims[1:])
+        if c.dims[0] == "time":
+            d = h5.create_dataset(name, (0, *rest), dtype=c.dtype, maxshape=(max_records, *rest),
+                                  chunks=(chunk, *rest), track_order=True)
+            growing[name] = d
+        else:
+            d = h5.create_dataset(name, data=c.values, track_order=True)
+        if name in table.coords:
+            d.attrs["_Netcdf4Dimid"] = ids[name]
+            d.make_scale(name)
+        else:
+            for axis, dim in enumerate(c.dims):
+                d.dims[axis].attach_scale(h5[dim])
+        d.attrs["_Netcdf4Coordinates"] = np.array([ids[dim] for dim in c.dims], dtype=np.int32)
+        _set_attrs(d.attrs, c.attrs)
+    return growing
+
+
+def _provenance(h5) -> None:
+    """The netCDF-4 provenance attribute (``_NCProperties``, ASCII characters) that netCDF-C and h5netcdf write
+    in the files they create."""
+    import h5py
+
+    from . import __version__
+
+    text = f"version=2,tiltwing={__version__},hdf5={h5py.version.hdf5_version},h5py={h5py.__version__}"
+    h5.attrs["_NCProperties"] = np.array(text.encode("ascii"), dtype=h5py.string_dtype("ascii", len(text)))
+
+
+def _set_attrs(h5attrs, attrs: dict) -> None:
+    """Attributes as netCDF-4 stores them: text as characters (char_attrs), other scalars as 1-element arrays
+    (as netCDF-C and h5netcdf write them)."""
+    for k, v in char_attrs(attrs).items():
+        h5attrs[k] = np.atleast_1d(v) if np.isscalar(v) else v
 
 
 class ResultsWriteError(OSError):
