@@ -2,7 +2,7 @@
 
 ``FigureJob(ds, out)`` is started once the results file is complete: where a CPU is free (os.fork exists and
 the load average is at most the CPU count minus one) it forks one process that draws a share of plots.FIGURES
-from the Dataset in memory, while this process prints the summary, writes the CSV and then draws the other
+from the results in memory (a results_table.Table, or any Dataset), while this process prints the summary, writes the CSV and then draws the other
 share; elsewhere this process draws them all, after the summary. ``finish()`` returns (the figures written, the
 failures): a figure that fails (a bug, a full disk) is named with its reason, its partial file removed, and
 the other figures are still drawn; the results file is never touched. The forked process draws only: it

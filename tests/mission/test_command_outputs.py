@@ -1,6 +1,7 @@
-"""``tiltwing fly`` draws its CSV and figures from the Dataset it has just written (ResultsWriter.dataset), not
-from the file read back (issue 15: a fast command). The claim that makes this sound: the file holds exactly
-that Dataset, so what is drawn from memory is, byte for byte, what would be drawn from the file."""
+"""``tiltwing fly`` draws its CSV and figures from the results it has just written (ResultsWriter.dataset, a
+results_table.Table: no xarray), not from the file read back (issue 15: a fast command). The claim that makes
+this sound: the file holds exactly those results, so what is drawn from memory is, byte for byte, what would
+be drawn from the file read with xarray."""
 
 import errno
 import subprocess
