@@ -63,6 +63,7 @@ import math
 import numpy as np
 from numba import njit
 
+from ._jit import inner
 from .config.phases import PHASE_KINDS
 from .control.collective import collective_accel, thrust_coefficient
 from .control.command_filter import speed_command_rate
@@ -129,7 +130,7 @@ def _tilt(sch, i, t):
     return ramp_two_rate(t, sch.t0[j], sch.t_knee[j], sch.t1[j], sch.d0[j], sch.d_knee[j], sch.d1[j], sch.blend[j])
 
 
-@njit(cache=True, _nrt=False)
+@inner
 def _altitude(sch, i, t):
     """(y_c, y_c_dot, y_c_ddot) of phase i (m, m/s, m/s^2)."""
     if i < 0:
@@ -196,7 +197,7 @@ def break_times(sch) -> np.ndarray:
     return np.unique(np.array(out, float))
 
 
-@njit(cache=True, _nrt=False)
+@inner
 def scheduled_collective(tab, t):
     """Collective (rad) of the piecewise-linear schedule tab (n, 2) = (t [s], theta [rad]), held at the ends."""
     n = tab.shape[0]
@@ -209,7 +210,7 @@ def scheduled_collective(tab, t):
     return tab[n - 1, 1]
 
 
-@njit(cache=True, _nrt=False)
+@inner
 def thrust_demand(m, w, y, r):
     """The commanded thrust of the phase (control/guidance.py) into w.diag; returns C_T*."""
     a, c, g = m.addr, m.control, w.diag
@@ -228,7 +229,7 @@ def thrust_demand(m, w, y, r):
     return CT_cmd
 
 
-@njit(cache=True, _nrt=False)
+@inner
 def collective_pitch(m, y):
     """(theta0, theta0_dot) (rad, rad/s): blade 0's pitch, or the mean over the blades with a cyclic drive."""
     a = m.addr
@@ -237,7 +238,7 @@ def collective_pitch(m, y):
     return mean_pitch(a, y)
 
 
-@njit(cache=True, _nrt=False)
+@inner
 def collective_demand(m, w, t, y, r, CT_cmd):
     """(theta0_ddot [rad/s^2], limit flag) of the collective mode."""
     a, c, g = m.addr, m.control, w.diag
@@ -259,7 +260,7 @@ def collective_demand(m, w, t, y, r, CT_cmd):
     return wn * wn * (ref - theta0) - 2.0 * wn * theta0_d, 0
 
 
-@njit(cache=True, _nrt=False)
+@inner
 def tilt_demand(m, w, y, r):
     """delta_ddot (rad/s^2): the schedule's, or from a back-conversion on (r.speed_by_tilt) the tracking law
     toward the schedule corrected by the wing-borne altitude hold and the thrust vectoring (module docstring)."""
@@ -335,7 +336,7 @@ def controller_rates(m, w, y, r):
         w.ydot[a.pitch_control] = y[a.q + a.attitude] - m.pitch.attitude_cmd
 
 
-@njit(cache=True, _nrt=False)
+@inner
 def pitch_inputs(m, w, y):
     """The pitch attitude controller (control/pitch.py) into u: tail rotor thrust and elevator commands, from
     the attitude, its rate, the error's integral and the tail's dynamic pressure (zero without fuselage pitch)."""

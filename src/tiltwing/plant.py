@@ -37,6 +37,7 @@ from collections import namedtuple
 
 from numba import njit
 
+from ._jit import inner
 from .aero.blade_element import BladeAir, BladeKinematics, BladeLoads, blade_element_loads
 from .aero.fuselage import fuselage_drag
 from .aero.slipstream import immersed_fraction, slipstream_velocity
@@ -104,7 +105,7 @@ def kinematics(m, w, y):
         w.q_joint[i] = 0.0
 
 
-@njit(cache=True, _nrt=False)
+@inner
 def disk_axes(m, w, r):
     """Rotor r's shaft n = s_r u_hub (u_hub its hub's joint axis, s_r its spin) and its disk's non-rotating
     azimuth axes into w.disk[r] rows 0-2: e_0 (psi = 0: the wing's -x, aft in helicopter mode) and
@@ -122,7 +123,7 @@ def disk_axes(m, w, r):
     e[2, 2] = n[0] * e[1, 1] - n[1] * e[1, 0]
 
 
-@njit(cache=True, _nrt=False)
+@inner
 def blade_air(m, w, y, r):
     """The air along rotor r's blades into w.air: wind - v(r, psi_k) n with v = v0 + (r/R)(v1c cos psi_k + v1s
     sin psi_k) (inflow/three_state.py); the uniform model has v1c = v1s = 0 and dv = 0. A clockwise rotor's
@@ -149,7 +150,7 @@ def blade_air(m, w, y, r):
             w.air.dv[k, c] = -ds * e[0, c]
 
 
-@njit(cache=True, _nrt=False)
+@inner
 def hub_flow(m, w, r):
     """(V_ax, V_ip, cos psi_w, sin psi_w) of rotor r: its hub velocity relative to the air along n and in the
     disk plane (m/s), and the azimuth psi_w of the in-plane flow's downstream direction (psi_w = 0 without
@@ -170,7 +171,7 @@ def hub_flow(m, w, r):
     return V_ax, V_ip, cw, sw
 
 
-@njit(cache=True, _nrt=False)
+@inner
 def thrust_moments(m, w, r):
     """(M_c, L_s) (N m) of rotor r: the first moments of the thrust distribution, sum dT r cos psi and
     sum dT r sin psi, from the aerodynamic moment about the hub M_h = sum_k M_k + (c_k - o_hub) x F_k:
@@ -188,7 +189,7 @@ def thrust_moments(m, w, r):
     return -(h0 * e[2, 0] + h1 * e[2, 1] + h2 * e[2, 2]), h0 * e[1, 0] + h1 * e[1, 1] + h2 * e[1, 2]
 
 
-@njit(cache=True, _nrt=False)
+@inner
 def apply_blade_loads(m, w, y, xadot, r):
     """Blade-element loads of rotor r at its blade CMs into the applied loads (a clockwise rotor with the
     mirrored sections, Rotor.sections_cw); returns its (thrust, Fx, Fz) (N)."""
@@ -226,7 +227,7 @@ def apply_blade_loads(m, w, y, xadot, r):
     return thrust, rFx, rFz
 
 
-@njit(cache=True, _nrt=False)
+@inner
 def rotor_wrench(m, w, r, o):
     """Rotor r's aerodynamic force (N) and its moment about the wing pivot (N m), world, into w.diag[o + ROUT.Fx
     ...]: F = sum_k F_k, M = sum_k M_k + (c_k - o_pivot) x F_k."""
@@ -251,7 +252,7 @@ def rotor_wrench(m, w, r, o):
     g[o + ROUT.Mz] = h2
 
 
-@njit(cache=True, _nrt=False)
+@inner
 def one_rotor_loads(m, w, y, xadot, r):
     """Rotor r's loads applied at its blade CMs; its outputs (ROTOR_OUTPUTS) into w.diag; returns its
     (thrust, Fx, Fz) (N)."""
@@ -317,7 +318,7 @@ def rotor_loads(m, w, y, xadot):
     g[OUT.hub_Ls] = g[o + ROUT.hub_Ls]
 
 
-@njit(cache=True, _nrt=False)
+@inner
 def wing_point_flow(m, w, W, r):
     """The flight's relative wind at the wing's aerodynamic centre into W (3,) (m/s, world) and the lever r (3,)
     from the wing CM to the aerodynamic centre (m): W = wind - (v_cm + omega x r)."""
@@ -331,7 +332,7 @@ def wing_point_flow(m, w, W, r):
     W[2] = m.air.wind[2] - (d.v_c[i, 2] + om[0] * r[1] - om[1] * r[0])
 
 
-@njit(cache=True, _nrt=False)
+@inner
 def slipstream_flow(m, w, r, W, W_slip):
     """Rotor r's immersed part's flow W_slip = W - v_s n (m/s, world); returns (immersed fraction f, v_s (m/s))
     (aero/slipstream.py). f = 0 and W_slip = W when the slipstream is off."""
@@ -347,7 +348,7 @@ def slipstream_flow(m, w, r, W, W_slip):
     return f, v_s
 
 
-@njit(cache=True, _nrt=False)
+@inner
 def wing_part(m, w, y, part, W, pitch_rate, area, F, M):
     """Loads F, M (world, about the aerodynamic centre) of one wing part of the given area in the flow W; with
     m.wing.dynamic_stall its section states y[wing_aero + part block] and their rates into w.ydot, else the
@@ -423,7 +424,7 @@ def wing_stage(m, w, y):
     g[OUT.slip_velocity] = w.slip[0, 1]
 
 
-@njit(cache=True, _nrt=False)
+@inner
 def wing_outputs(g, W, Fw, alpha):
     """Lift and drag of the wing's total force relative to the flight's wind W, alpha, V, forces into g."""
     V = math.sqrt(W[0] * W[0] + W[1] * W[1] + W[2] * W[2])
@@ -484,7 +485,7 @@ def n_contacts(addr) -> int:
     return N_STOP_CONTACTS * len(addr.flap) + N_GEAR_CONTACTS * (2 if addr.attitude >= 0 else 1)
 
 
-@njit(cache=True, _nrt=False)
+@inner
 def contact_functions(m, y, g):
     """The state-dependent switches of stage 4 as contact functions into g (structure.py; zero on a switch): the
     flap stops of every blade, the gear (the pitching fuselage's two contacts). For the time loop's events."""
@@ -505,7 +506,7 @@ def contact_functions(m, y, g):
         gear_contacts(q[a.z], qd[a.z], gr.k_z, gr.c_z, gr.p_ref, g, o)
 
 
-@njit(cache=True, _nrt=False)
+@inner
 def pitched_gear(m, w, y, x_a):
     """The gear of a pitching fuselage: two contacts at x_f = +-l (Gear.pitch_arm) on the fuselage's axis at the
     CM's height, each the paper's one-sided spring-damper and brake (structure.gear_forces) with half the
@@ -532,7 +533,7 @@ def pitched_gear(m, w, y, x_a):
     return Qx, Qz, load
 
 
-@njit(cache=True, _nrt=False)
+@inner
 def tail_stage(m, w, y):
     """Stage 3c (fuselage pitch): the horizontal tail and the tail rotor at the tail point, (-l_t, 0, h_t) in the
     fuselage frame, on the fuselage body (aero/tail.py). The tail's local flow = the flight's wind - (v_cm +
@@ -582,7 +583,7 @@ def tail_stage(m, w, y):
     g[OUT.elevator] = delta
 
 
-@njit(cache=True, _nrt=False)
+@inner
 def tail_rates(m, w, y, u):
     """d/dt of the tail rotor's thrust and of the elevator toward their commands u (fuselage pitch)."""
     a = m.addr
@@ -616,7 +617,7 @@ def plant_loads(m, w, y):
     inflow_rates(m, w, y)
 
 
-@njit(cache=True, _nrt=False)
+@inner
 def inflow_rates(m, w, y):
     """Stage 5b: d/dt of each rotor's inflow states (uniform: v0; three-state: v0, v1c, v1s), forced by its own
     thrust, hub moments and hub flow; zero in vacuum."""
@@ -673,7 +674,7 @@ def plant_accelerations(m, w, y, u):
         g[PITCH_LINK_OUT + k] = w.lam[a.pitch[k]]
 
 
-@njit(cache=True, _nrt=False)
+@inner
 def differential_collective(m, w, u):
     """Rotor r's blades' pitch accelerations get d_r u_collective_diff on top of the collective (Rotor.differential:
     +1 on one side, -1 on the other for a rolling moment; 0 for the paper's rotor)."""
@@ -686,7 +687,7 @@ def differential_collective(m, w, u):
                 w.gamma[a.pitch[k]] += dr * ud
 
 
-@njit(cache=True, _nrt=False)
+@inner
 def rotor_mean_pitch(a, y, b0, b1):
     """(mean pitch, its rate) over blades b0 .. b1 - 1 (rad, rad/s)."""
     nb = b1 - b0
@@ -697,13 +698,13 @@ def rotor_mean_pitch(a, y, b0, b1):
     return th, thd
 
 
-@njit(cache=True, _nrt=False)
+@inner
 def mean_pitch(a, y):
     """(mean pitch, its rate) over every blade (rad, rad/s): the collective theta0 with a cyclic."""
     return rotor_mean_pitch(a, y, 0, len(a.pitch))
 
 
-@njit(cache=True, _nrt=False)
+@inner
 def cyclic_pitch_drive(m, w, y, u):
     """The swashplate's cyclic on top of the collective, rotor by rotor: theta_k = mean pitch + theta1c cos psi_k
     + theta1s sin psi_k, psi_k = psi_r + 2 pi k / n_b (the rotor's own azimuth and blades), tracked with the
