@@ -36,6 +36,7 @@ from pathlib import Path
 #: set by configure(): the folder in use (None: no on-disk cache) and the warning given, if any
 CACHE_DIR: Path | None = None
 WARNING: str | None = None
+_LOCATOR = False  # set by configure(): the entries are keyed per file (KernelLocator registered)
 #: the package's folder: kernel files are keyed by their path relative to it
 ROOT = Path(__file__).resolve().parent
 
@@ -235,8 +236,9 @@ def _use(folder: str | None) -> None:
 
 def configure(stream=None) -> None:
     """Choose CACHE_DIR (module docstring), register the locator; before any kernel module is imported."""
-    global CACHE_DIR, WARNING
+    global CACHE_DIR, WARNING, _LOCATOR
     stream = sys.stderr if stream is None else stream
+    _LOCATOR = False
     tried = []
     for path, source in candidates():
         reason = writable(path)
@@ -256,11 +258,18 @@ def configure(stream=None) -> None:
         _use(None)
         _disable_numba_cache()
     elif register_locator():
+        _LOCATOR = True
         _use(str(CACHE_DIR))
     else:  # Numba's own locator, in a folder that changes with any kernel file
         _use(str(CACHE_DIR / f"all-{source_hash()}"))
     if WARNING:
         stream.write(f"tiltwing: warning: {WARNING}\n")
+
+
+def uses_locator() -> bool:
+    """Whether the kernels are cached per file in CACHE_DIR (KernelLocator), where another process of the same
+    sources finds them (a child process of tiltwing compile, another checkout)."""
+    return _LOCATOR
 
 
 def kernels_cached() -> bool:

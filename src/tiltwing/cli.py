@@ -605,16 +605,26 @@ def _epilog() -> str:
 
 
 def cmd_compile(args) -> int:
-    """Compile the flight's kernels into the on-disk cache (the install step of ``make``): a 0.05 s flight of
-    the packaged scenario through simulate(), so every kernel a flight loads is compiled once, here."""
+    """Compile the flight's kernels into the on-disk cache (the install step of ``make``). With an empty cache,
+    in stages, each in its own process (tiltwing.precompile: the peak memory is the largest stage's, not the
+    whole flight's); then, or with a filled cache, a 0.05 s flight of the packaged scenario through simulate()
+    here, so every kernel a flight loads is compiled once, here."""
     from . import _cache
-    from .api import simulate
 
     t0 = time.perf_counter()
     cached = _cache.kernels_cached()  # another checkout of the same sources may have filled the cache
-    simulate(None, {"solver": {"end_time_s": 0.05}}, check=False)
+    staged = not cached and _cache.CACHE_DIR is not None and _cache.uses_locator()
+    if staged:
+        from .precompile import run_stages
+
+        run_stages()
+    else:
+        from .api import simulate
+
+        simulate(None, {"solver": {"end_time_s": 0.05}}, check=False)
     where = _cache.CACHE_DIR or "memory only (no writable cache folder: every start compiles again)"
-    done = "were in the cache already (loaded" if cached else "compiled (or loaded"
+    done = ("compiled stage by stage, each in its own process (all" if staged
+            else "were in the cache already (loaded" if cached else "compiled (or loaded")
     print(f"tiltwing: the flight's kernels {done} in {time.perf_counter() - t0:.0f} s); cache: {where}")
     return EXIT_OK
 
