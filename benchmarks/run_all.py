@@ -21,7 +21,8 @@ SCRIPTS = [
     ("The whole command and a fresh simulate(), against 713d877", "bench_command.py", ["--runs", "3"]),
     ("Where the command's time goes", "profile_command.py", ["--runs", "3"]),
     ("The figures alone or with a forked share", "bench_figures.py", ["--runs", "5"]),
-    ("The cold compile in three stages: which sets the peak memory", "bench_compile_stages.py", []),
+    ("The cold compile stage by stage, each in its own process, against one process: the peak memory",
+     "bench_compile_stages.py", []),
     ("Flight sweeps on 2 Dask workers against the series", "bench_sweep.py", []),
     ("Conversion corridor and linearisation of the flight (docs/stability.md)", "bench_analysis.py", []),
 ]
