@@ -1,7 +1,8 @@
 """Where a cold compile's memory goes: assembly.rhs compiled alone in this process, the resident set at the end of
 each code library's finalize (Numba's per-function compile), what gc and malloc_trim give back, and the size of
 what the libraries keep (optimised bitcode, machine code). With --toy first: the LLVM instructions of a one-line
-kernel taking the model and its work space, and of the Python wrapper Numba compiles beside it.
+kernel taking the model and its work space, and of the Python wrapper Numba compiles beside it, and how
+many arguments the two are once flattened.
 
     PYTHONPATH=<checkout>/src NUMBA_CACHE_DIR=$(mktemp -d) .venv/bin/python benchmarks/probe_rhs_compile.py [--toy]
 
@@ -34,7 +35,20 @@ def _recorded_finalize(self):
     GROWTH.append((self.name, before, rss_mb()))
 
 
+def flattened(value) -> int:
+    """How many LLVM arguments Numba passes for ``value`` (named tuples and arrays flattened into their fields)."""
+    from numba import typeof
+    from numba.core.registry import cpu_target
+
+    def count(t):
+        return sum(count(x) for x in t) if isinstance(t, tuple) else 1
+
+    return count(cpu_target.target_context.data_model_manager[typeof(value)].get_argument_type())
+
+
 def toy(model, work) -> None:
+    print(f"arguments once flattened: the model {flattened(model)}, the work space {flattened(work)}")
+
     @njit(_nrt=False)
     def leaf(m, w, i):
         w.ydot[i] = m.air.rho
@@ -69,7 +83,7 @@ if __name__ == "__main__":
     gc.collect()
     libc.malloc_trim(0)
     print(f"after gc.collect and malloc_trim: {rss_mb():.0f} MB")
-    libraries = [c.library for d in gc.get_objects() if isinstance(d, CPUDispatcher) for c in d.overloads.values()]
+    libraries = [c.library for d in gc.get_objects() if type(d) is CPUDispatcher for c in d.overloads.values()]
     bitcode = sum(len(L._final_module.as_bitcode()) for L in libraries if L._final_module is not None)
     machine = sum(len(L._compiled_object or b"") for L in libraries if hasattr(L, "_compiled_object"))
     print(f"{len(libraries)} libraries keep {bitcode / 1e6:.1f} MB of optimised bitcode, {machine / 1e6:.1f} MB of "
