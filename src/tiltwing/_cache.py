@@ -12,7 +12,10 @@ where <key> is a hash of the file's content and of the content of every package 
 level, transitively (its compiled code may inline any of their kernels and constants). The key does not
 depend on where the package lies, so a fresh clone or another worktree with the same sources loads the same
 entries; an edit of one kernel file changes the keys of that file and of the files that import it, and of no
-other: only those recompile.
+other: only those recompile. A kernel of a file outside the package (a test, a benchmark, a user's script),
+which may call the package's kernels, lives in CACHE_DIR/external/<file name>-<hash of its path>/ and is keyed
+by its own content and every package file (ExternalLocator): Numba's own key, the file's time stamp, would
+keep a package kernel's old body in its cached code after the package is edited.
 
 The folder CACHE_DIR: NUMBA_CACHE_DIR if the user set it, else $XDG_CACHE_HOME/tiltwing/kernels (default
 ~/.cache/tiltwing/kernels). A folder that cannot be written (a read-only home on a cluster node, a system-wide
@@ -158,10 +161,12 @@ def _locator_class():
                 return None
             try:
                 path = Path(py_file).resolve()
-                path.relative_to(ROOT)
-            except (OSError, ValueError):  # not a file of this package: Numba's own locators
+                inside = path.is_relative_to(ROOT)
+            except (OSError, ValueError):  # no file (an interactive kernel): Numba's own locators
                 return None
-            self = cls(py_func, path)
+            if not path.is_file():
+                return None
+            self = cls(py_func, path) if inside else ExternalLocator(py_func, path)
             if self._folder not in _ENSURED:  # once per folder, not per kernel (a file written each time)
                 try:
                     self.ensure_cache_path()
@@ -170,7 +175,35 @@ def _locator_class():
                 _ENSURED.add(self._folder)
             return self
 
+    class ExternalLocator(KernelLocator):
+        """A kernel of a file outside the package (a test, a benchmark, a user's script) that may call the
+        package's kernels: keyed by its own content and by every package file (external_key), so that an edit
+        of the package recompiles it (Numba's own key is the file's time stamp alone: its cached code would
+        keep an edited package kernel's old body)."""
+
+        def __init__(self, py_func, path: Path):
+            self._lineno = py_func.__code__.co_firstlineno
+            self._path = path
+            tag = hashlib.sha256(str(path).encode()).hexdigest()[:16]
+            self._folder = CACHE_DIR / "external" / f"{path.stem}-{tag}"
+
+        def get_source_stamp(self):
+            return external_key(self._path)
+
     return KernelLocator
+
+
+_PACKAGE_KEY: list[str] = []
+
+
+def external_key(path: Path) -> str:
+    """The hash of ``path``'s content and of every file of the package (once per process for the package)."""
+    if not _PACKAGE_KEY:
+        h = hashlib.sha256()
+        for p in sorted(ROOT.rglob("*.py")):
+            h.update(p.relative_to(ROOT).as_posix().encode() + b"\0" + hashlib.sha256(p.read_bytes()).digest())
+        _PACKAGE_KEY.append(h.hexdigest())
+    return hashlib.sha256(_PACKAGE_KEY[0].encode() + path.read_bytes()).hexdigest()[:16]
 
 
 def register_locator() -> bool:

@@ -101,3 +101,45 @@ def test_import_forms(tmp_path, monkeypatch):
                                                           root / "sub/e.py", root / "sub/f.py"}
     assert _cache.imported_files(root / "sub/e.py", b"from .. import d\nfrom . import f\n") == {
         root / "d.py", root / "sub/__init__.py", root / "sub/f.py"}
+
+
+SCRIPT = """
+import json, numba
+from tiltwing.control import schedules
+
+@numba.njit(cache=True)
+def user_kernel(x):
+    return schedules.smooth_step(x, 0.0, 1.0)[0]
+
+v = user_kernel(0.25)
+s = user_kernel.stats
+print(json.dumps([v, sum(s.cache_hits.values()), sum(s.cache_misses.values())]))
+"""
+
+
+def test_a_kernel_outside_the_package_recompiles_when_the_package_changes(tmp_path):
+    """A test's or user's own cached kernel that calls a package kernel: Numba's own key (the file's time stamp)
+    would keep the package kernel's old body in its cached code; ExternalLocator keys it by the package too."""
+    tree, cache = package_copy(tmp_path / "tree"), tmp_path / "cache"
+    script = tmp_path / "user.py"
+    script.write_text(SCRIPT)
+    env = dict(os.environ, PYTHONPATH=str(tree), NUMBA_CACHE_DIR=str(cache))
+
+    def run():
+        r = subprocess.run([sys.executable, str(script)], env=env, capture_output=True, text=True, timeout=300)
+        assert r.returncode == 0, r.stderr
+        return json.loads(r.stdout.strip().splitlines()[-1])
+
+    v0, hits, misses = run()
+    assert (hits, misses) == (0, 1)
+    assert run()[1:] == [1, 0]  # unchanged: from the cache
+    assert list((cache / "external").glob("user-*/*.nbi"))  # in the package's cache folder, by its own key
+    # the package kernel edited (redefined to return -1): the user's kernel must see the new body, not its
+    # cached copy of the old one
+    sched = tree / "tiltwing" / "control" / "schedules.py"
+    text = sched.read_text()
+    assert "def smooth_step(" in text
+    sched.write_text(text.replace("def smooth_step(", "def _old_smooth_step(", 1) + (
+        "\n\n@numba.njit(cache=True)\ndef smooth_step(t, t0, t1):\n    return -1.0, 0.0, 0.0\n"))
+    v1, hits, misses = run()
+    assert (v1, hits, misses) == (-1.0, 0, 1) and v0 != -1.0
