@@ -130,7 +130,7 @@ def _tilt(sch, i, t):
     return ramp_two_rate(t, sch.t0[j], sch.t_knee[j], sch.t1[j], sch.d0[j], sch.d_knee[j], sch.d1[j], sch.blend[j])
 
 
-@inner
+@njit(cache=True, _nrt=False)  # not inner: references.py_func (the tests) calls it from Python
 def _altitude(sch, i, t):
     """(y_c, y_c_dot, y_c_ddot) of phase i (m, m/s, m/s^2)."""
     if i < 0:
