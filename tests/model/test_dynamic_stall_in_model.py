@@ -45,3 +45,25 @@ def test_steady_whirl_tower_thrust_equals_the_four_state_model(theta_deg, rel):
     assert np.abs(aero[..., 6]).max() < 1e-6  # the vortex lift has decayed
     if theta_deg == 16.0:
         assert (aero[..., 7] > 0.0).any()  # some section is past the stall onset (a vortex age grows)
+
+
+def _paper_flight(step_s):
+    sc = scenario_from_dict({"solver": {"end_time_s": 30.0, "step_s": step_s}})
+    return run_records(_aircraft(True), sc)
+
+
+def test_the_paper_flight_with_dynamic_stall_at_the_default_step():
+    """The separated-flow states' decay rates reach 2V/c (x8 while unstalled: about 900 1/s at the tip) and
+    classical RK4 diverged on them at the default 5 ms (non-finite at 9.41 s, in the climb's push-down);
+    stepped exponentially with the impulsive states (section_loads writes their rates), the flight completes
+    and is the 1 ms flight's to within the step study's own errors (docs/performance.md, "The step": 0.007 ft
+    and 0.0005 kt at 30 s for the four-state model; measured here 0.015 ft, 0.0016 kt), asserted 0.1 ft
+    and 0.01 kt, the issue's tolerances."""
+    from tiltwing.config import FT, KT
+
+    fine, coarse = _paper_flight(1e-3), _paper_flight(5e-3)
+    assert coarse.t[-1] == pytest.approx(30.0) and np.all(np.isfinite(coarse.y))
+    a = coarse.layout.addr
+    alt = [rec.y[-1, a.q + a.z] / FT for rec in (fine, coarse)]
+    spd = [rec.y[-1, a.qdot + a.x] / KT for rec in (fine, coarse)]
+    assert abs(alt[1] - alt[0]) < 0.1 and abs(spd[1] - spd[0]) < 0.01

@@ -345,8 +345,10 @@ def section_loads(U_T, U_P, pitch_rate, chord, rho, a_sound, airfoil, opts, x, x
     """Unsteady section loads (module docstring).  Writes xdot (N_SECTION_STATES,); returns
     (F_N [N/m], F_C [N/m], M [N m/m], alpha [rad], V [m/s], C_N, C_C, C_M).  With ``lam`` (N_SECTION_STATES,)
     also writes the decay rates (1/s) of the two impulsive states x3, eta4, xdot_k = lam_k x_k + g_k (item 2,
-    fade included; 0 for the others, which stay explicit): the time loop integrates those two exactly for lam
-    frozen over a step (timeloop.py, exponential RK4)."""
+    fade included) and, with dynamic stall, of the separated-flow states x5..x8 (item 4b; 0 for the
+    circulatory xi1, xi2, which stay explicit): the time loop integrates those exactly for lam frozen over a
+    step (timeloop.py, exponential RK4). The separated-flow rates reach 2V/c (x8 while unstalled, about
+    900 1/s at the tip): classical RK4 would limit the step to about 3 ms."""
     bl_table = airfoil.bl
     blend_lo = opts.blend_lo
     blend_hi = opts.blend_hi
@@ -403,11 +405,25 @@ def section_loads(U_T, U_P, pitch_rate, chord, rho, a_sound, airfoil, opts, x, x
         FN = (1.0 - w) * FN + w * FNt
         FC = (1.0 - w) * FC + w * FCt
         MM = (1.0 - w) * MM + w * Mt
+    if lam is not None and dyn_stall:  # the separated-flow states too: up to 2V/c (x8 unstalled), 4 /rev at the tip
+        lam[4], lam[5], lam[6], lam[7] = separated_flow_rates(bl_table, i, t, 2.0 * V * inv_c, wf, beta, x)
     FN *= wf
     FC *= wf
     MM *= wf
     inv_qc = 1.0 / qc
     return FN, FC, MM, alpha, V, FN * inv_qc, FC * inv_qc, MM * inv_qc * inv_c
+
+
+@numba.njit(cache=True, _nrt=False)
+def separated_flow_rates(bl, i, t, s_dot, wf, beta, x):
+    """(l5, l6, l7, l8): the decay rates (1/s, <= 0) of the separated-flow states x5..x8 at the states x, the
+    section's Mach row (i, t) and s_dot = 2V/c (dynamic_stall.separated_flow_decay_rates)."""
+    l5, l6, l7, l8, stalled, passed, f_lag, separating = separated_flow_decay_rates(
+        s_dot, wf, x, _mach_interp(bl, i, t, COL_CNA0) / beta, _mach_interp(bl, i, t, COL_ALPHA1),
+        _mach_interp(bl, i, t, COL_S1), _mach_interp(bl, i, t, COL_S2), _mach_interp(bl, i, t, COL_TP),
+        _mach_interp(bl, i, t, COL_TF), _mach_interp(bl, i, t, COL_CN1), _mach_interp(bl, i, t, COL_TV),
+        _mach_interp(bl, i, t, COL_TVL))
+    return l5, l6, l7, l8
 
 
 @numba.njit(cache=True, _nrt=False)
@@ -422,13 +438,4 @@ def separated_flow_coefficients(U_T, U_P, pitch_rate, chord, a_sound, airfoil, o
     (V, inv_V, alpha, M, beta2, beta, i, t, A1, b1, A2, b2, a_in, r_in, wf, wh, l1, l2, l3, l4, g12,
      inv_c) = _state_equation(U_T, U_P, pitch_rate, chord, a_sound, airfoil.bl, opts.tc_factor, opts.fade_speed,
                               opts.blend_hi)
-    bl = airfoil.bl
-    l5, l6, l7, l8, stalled, passed, f_lag, separating = separated_flow_decay_rates(
-        2.0 * V * inv_c, wf, x, _mach_interp(bl, i, t, COL_CNA0) / beta, _mach_interp(bl, i, t, COL_ALPHA1),
-        _mach_interp(bl, i, t, COL_S1), _mach_interp(bl, i, t, COL_S2), _mach_interp(bl, i, t, COL_TP),
-        _mach_interp(bl, i, t, COL_TF), _mach_interp(bl, i, t, COL_CN1), _mach_interp(bl, i, t, COL_TV),
-        _mach_interp(bl, i, t, COL_TVL))
-    lam[4] = l5
-    lam[5] = l6
-    lam[6] = l7
-    lam[7] = l8
+    lam[4], lam[5], lam[6], lam[7] = separated_flow_rates(airfoil.bl, i, t, 2.0 * V * inv_c, wf, beta, x)
