@@ -2,6 +2,7 @@
 
     .venv/bin/python benchmarks/bench_order.py [--baseline 0249002] [--write docs/performance.md]
     .venv/bin/python benchmarks/bench_order.py --ratios      # this checkout: the ratios over time, below
+    .venv/bin/python benchmarks/bench_order.py --steps 5,2.5,1.25,0.625,0.3125   # this checkout, other steps
 
 For each version the flight is flown to 12 s and to 30 s at steps h = 2, 1, 0.5, 0.25, 0.125 ms (run_records,
 no health checks); the outputs are the final altitude (ft), forward speed (kt), blade 0's pitch (collective,
@@ -148,9 +149,18 @@ if __name__ == "__main__":
     ap.add_argument("--json", default=None, help="also save the raw outputs there")
     ap.add_argument("--from-json", default=None, help="render saved outputs instead of flying")
     ap.add_argument("--ratios", action="store_true", help="print this checkout's ratios over time and stop")
+    ap.add_argument("--steps", default=None,
+                    help="this checkout only, at these steps (ms, comma-separated, halving): print p and stop")
     a = ap.parse_args()
     if a.ratios:
         print(ratio_table())
+        raise SystemExit(0)
+    if a.steps:
+        steps = [float(x) for x in a.steps.split(",")]
+        for t in (float(x) for x in a.windows.split(",")):
+            p = orders(table(t, steps))
+            print(f"{t:g} s, p over ({', '.join(f'{h:g}' for h in steps)}) ms: "
+                  + "; ".join(f"{k} " + " ".join(f"{v:.2f}" for v in p[k]) for k in OUTPUTS))
         raise SystemExit(0)
     t_ends = [float(x) for x in a.windows.split(",")]
     if a.from_json:
