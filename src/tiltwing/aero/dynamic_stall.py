@@ -124,9 +124,10 @@ def _vortex_decay(rate, T_v, passed):
 
 
 @numba.njit(cache=True, _nrt=False)
-def separated_flow(a_c, a_c_rate, C_NP, C_Na, s_dot, w_f, x, xdot, alpha1, dalpha1, S1, S2, T_p, T_f, C_N1, T_v, T_vl,
-                   D_f):
-    """Write xdot[4:8] (module docstring); return (f'', K_N, chord-force factor sqrt f'' phi, C_N^v, x_v).
+def separated_flow(a_c, a_c_rate, C_NP, C_Na, s_dot, w_f, x, xdot, lam, alpha1, dalpha1, S1, S2, T_p, T_f, C_N1,
+                   T_v, T_vl, D_f):
+    """Write xdot[4:8] (module docstring) and, unless lam is None, their decay rates into lam[4:8] (the time
+    loop's exponential step); return (f'', K_N, chord-force factor sqrt f'' phi, C_N^v, x_v).
 
     a_c = alpha_E - alpha0 (rad), a_c_rate its time derivative (rad/s), C_NP the potential normal force, C_Na
     the lift slope (/rad), s_dot = 2V/c (1/s), w_f the low-speed fade, x the section's states.
@@ -135,6 +136,8 @@ def separated_flow(a_c, a_c_rate, C_NP, C_Na, s_dot, w_f, x, xdot, alpha1, dalph
     tau_v = x[7]
     l5, l6, l7, l8, stalled, passed, f_lag, separating = separated_flow_decay_rates(
         s_dot, w_f, x, C_Na, alpha1, S1, S2, T_p, T_f, C_N1, T_v, T_vl)
+    if lam is not None:
+        lam[4], lam[5], lam[6], lam[7] = l5, l6, l7, l8
     falling = -a_c_rate if a_c >= 0.0 else a_c_rate  # rate at which |alpha_E - alpha0| decreases
     if not separating and falling > UNLOADING_RATE * s_dot:
         # reattaching while the angle falls: toward the separation point of a break angle lowered by dalpha1,

@@ -291,9 +291,10 @@ def effective_angle(U_T, U_P, pitch_rate, chord, a_sound, airfoil, opts, x):
 
 @numba.njit(cache=True, _nrt=False)
 def _unsteady_loads(bl_table, i, t, chord, rho, a_sound, V, inv_V, inv_c, M, beta2, beta, A1, b1, A2, b2, a_in,
-                    r_in, wf, l3, d3, d4, qc, ca, sa, dyn_stall, x, xdot):
+                    r_in, wf, l3, d3, d4, qc, ca, sa, dyn_stall, x, xdot, lam):
     """(F_N, F_C, M) of items 3, 4 (and 4b with dyn_stall): the Beddoes-Leishman branch before the blend.
-    Writes xdot[4:8] when dyn_stall (separated-flow states, dynamic_stall.py)."""
+    Writes xdot[4:8] when dyn_stall (separated-flow states, dynamic_stall.py), and their decay rates into
+    lam[4:8] unless lam is None."""
     cna = _mach_interp(bl_table, i, t, COL_CNA0) / beta
     alpha1 = _mach_interp(bl_table, i, t, COL_ALPHA1)
     S1 = _mach_interp(bl_table, i, t, COL_S1)
@@ -317,7 +318,7 @@ def _unsteady_loads(bl_table, i, t, chord, rho, a_sound, V, inv_V, inv_c, M, bet
         # alpha_E' from the states' rates; the direct part's alpha_dot ~ x3'/T_a (item 4, impulsive moment)
         a_rate = A0 * (-l3) * d3 + beta2 * (A1 * b1 * xdot[0] + A2 * b2 * xdot[1])
         f, kf, sf, CNv, x_v = separated_flow(
-            a_c, a_rate, cna * a_c + (FNa + FNq) / qc, cna, 2.0 * V * inv_c, wf, x, xdot, alpha1,
+            a_c, a_rate, cna * a_c + (FNa + FNq) / qc, cna, 2.0 * V * inv_c, wf, x, xdot, lam, alpha1,
             _mach_interp(bl_table, i, t, COL_DALPHA1), S1, S2,
             _mach_interp(bl_table, i, t, COL_TP), _mach_interp(bl_table, i, t, COL_TF),
             _mach_interp(bl_table, i, t, COL_CN1), _mach_interp(bl_table, i, t, COL_TV),
@@ -396,7 +397,7 @@ def section_loads(U_T, U_P, pitch_rate, chord, rho, a_sound, airfoil, opts, x, x
     MM = 0.0
     if w < 1.0 or dyn_stall:  # the separated-flow states evolve beyond the blend too
         FN, FC, MM = _unsteady_loads(bl_table, i, t, chord, rho, a_sound, V, inv_V, inv_c, M, beta2, beta, A1, b1,
-                                     A2, b2, a_in, r_in, wf, l3, d3, d4, qc, ca, sa, dyn_stall, x, xdot)
+                                     A2, b2, a_in, r_in, wf, l3, d3, d4, qc, ca, sa, dyn_stall, x, xdot, lam)
     if w > 0.0:
         cl, cd, cm = table_lookup(alpha, M, airfoil.alpha, airfoil.mach, airfoil.cl, airfoil.cd, airfoil.cm)
         FNt = qc * (cl * ca + cd * sa)
@@ -405,8 +406,6 @@ def section_loads(U_T, U_P, pitch_rate, chord, rho, a_sound, airfoil, opts, x, x
         FN = (1.0 - w) * FN + w * FNt
         FC = (1.0 - w) * FC + w * FCt
         MM = (1.0 - w) * MM + w * Mt
-    if lam is not None and dyn_stall:  # the separated-flow states too: up to 2V/c (x8 unstalled), 4 /rev at the tip
-        lam[4], lam[5], lam[6], lam[7] = separated_flow_rates(bl_table, i, t, 2.0 * V * inv_c, wf, beta, x)
     FN *= wf
     FC *= wf
     MM *= wf
@@ -417,7 +416,8 @@ def section_loads(U_T, U_P, pitch_rate, chord, rho, a_sound, airfoil, opts, x, x
 @numba.njit(cache=True, _nrt=False)
 def separated_flow_rates(bl, i, t, s_dot, wf, beta, x):
     """(l5, l6, l7, l8): the decay rates (1/s, <= 0) of the separated-flow states x5..x8 at the states x, the
-    section's Mach row (i, t) and s_dot = 2V/c (dynamic_stall.separated_flow_decay_rates)."""
+    section's Mach row (i, t) and s_dot = 2V/c (dynamic_stall.separated_flow_decay_rates), for the driver
+    (section_loads has them from separated_flow, which writes them into its lam)."""
     l5, l6, l7, l8, stalled, passed, f_lag, separating = separated_flow_decay_rates(
         s_dot, wf, x, _mach_interp(bl, i, t, COL_CNA0) / beta, _mach_interp(bl, i, t, COL_ALPHA1),
         _mach_interp(bl, i, t, COL_S1), _mach_interp(bl, i, t, COL_S2), _mach_interp(bl, i, t, COL_TP),
